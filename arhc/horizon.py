@@ -50,13 +50,20 @@ TABLE2 = {
 }
 
 
-def effective_speed(speed_hat: float, uncertainty_rate: float, w3: float) -> float:
+def effective_speed(speed_hat: float, uncertainty_rate: float, w3: float, magnitude: bool = False) -> float:
     """Effective speed ``u_eff = u_hat + w3 d/dt sqrt(trace P_rel)`` (eq. 35), clamped to ``>= u_hat``.
 
     ``uncertainty_rate`` is the time derivative of the mean ``sqrt(trace P_rel,i)`` over the
     landmarks in view (DESIGN §2.2); it is ``<= 0`` for static landmarks (eq. 36), and the clamp
     keeps an occasional growth (vehicle drift) from lengthening the horizon beyond Long.
+
+    With ``magnitude=True`` the rate enters by its size, ``u_eff = u_hat + |w3| |rate|``: for a
+    moving target whose uncertainty also grows (Sec. V.D) the horizon then shrinks both when the
+    estimate improves quickly and when it degrades, as the paper describes.  Where eq. 36 holds
+    the two forms agree.
     """
+    if magnitude:
+        return speed_hat + abs(w3) * abs(uncertainty_rate)
     return max(speed_hat, speed_hat + w3 * uncertainty_rate)
 
 

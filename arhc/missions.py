@@ -64,6 +64,7 @@ DEFAULTS: dict[str, dict[str, Any]] = {
         "target_prior_sigma2_m2": 40.0,  # assumed: estimate offset and P0 as in exploration
         "camera_range_m": 110.0,
         "duration_s": 13.0,
+        "goal_radius_m": 4.0,  # assumed: terminal set around the target estimate, as the navigation goal region
         "backend": "slsqp",
     },
 }
@@ -194,7 +195,10 @@ def build_intercept(p: dict[str, Any], setting: str, rngs: dict[str, np.random.G
     world = World(target[None, :], trunk_radius=0.0, prior_means=prior[None, :], prior_covs=s2 * np.eye(2)[None])
     # Table 6 lists only W_info0 and W_nav0: no control cost (as in Table 5), no safety on the target
     q = {**p, "weights": {"w_u0": 0.0, "w_nav0": w_nav0, "w_goal": w_nav0, "w_safe": 0.0, "w_info0": w_info0}}
-    legs = (Leg("intercept", None, p["duration_s"], goal_landmark=0),)
+    # the target region is the planner's terminal set (as the navigation goal region): without
+    # it the squared-distance cost makes a 10 m-radius vehicle orbit the target instead of
+    # flying through it; the run still lasts duration_s (CAP over the whole run)
+    legs = (Leg("intercept", None, p["duration_s"], p["goal_radius_m"], goal_landmark=0, stop_at_goal=False),)
     camera = Camera(max_range=p["camera_range_m"])
     return _loop(q, INTERCEPT_HORIZON, legs, camera=camera), world
 

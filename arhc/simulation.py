@@ -30,7 +30,10 @@ class Leg:
     current estimate (target intercept), or neither (exploration: no navigation cost).  A leg
     ends when the *estimated* position is within ``goal_radius`` of the goal (the vehicle only
     knows its estimate) or after ``time_limit_s`` (recorded as not reached when a goal radius
-    was asked for).
+    was asked for).  The goal region is also the planner's terminal set.  With
+    ``stop_at_goal=False`` the leg always runs for ``time_limit_s`` (target intercept: the
+    closest approach over the whole run is measured) and ``reached`` records whether the
+    region was ever entered.
     """
 
     name: str
@@ -38,6 +41,7 @@ class Leg:
     time_limit_s: float
     goal_radius: float | None = None
     goal_landmark: int | None = None
+    stop_at_goal: bool = True
 
 
 @dataclass(frozen=True)
@@ -203,7 +207,8 @@ class ClosedLoop:
                 goal = self._goal(leg) if goal_fixed is None else goal_fixed
                 if np.linalg.norm(self.slam.pose[:2] - goal) <= leg.goal_radius:
                     reached = True
-                    break
+                    if leg.stop_at_goal:
+                        break
         if leg.goal_radius is None:
             reached = True  # a fixed-duration leg always completes
         return {

@@ -12,6 +12,12 @@ planning but not in the simulated measurements (Sec. V.D).
 With ``Q = 0`` the trace of the predicted information has a closed form: for the CV model
 ``trace(Phi^-m^T C Phi^-m) = (1 + (m Ts)^2) / (r^2 sigma^2)`` for a bearing term ``C`` taken
 ``m`` stages earlier at range ``r``, so the planner never builds 4x4 matrices.
+
+The adaptive horizon (eqs. 34-35) uses ``P_rel`` = the target's position covariance (the
+aircraft positions are exact here).  Unlike the static forest, this uncertainty grows whenever
+neither camera sees the target (velocity uncertainty), so eq. 36 does not hold; the paper says
+the horizon then shrinks, which eq. 35 with ``w3 < 0`` contradicts.  By default the rate
+enters by its magnitude (``StandoffParams.uncertainty_rate``; ``horizon.effective_speed``).
 """
 
 from __future__ import annotations
@@ -49,6 +55,14 @@ class StandoffParams:
     ts: float = 0.5
     w_info0: float = 2e-5
     control_fraction: float = 0.2
+    # * how the uncertainty rate enters eq. 35: "magnitude" (u_hat + |w3| |rate|: the horizon
+    # shrinks while the estimate changes fast either way, as Sec. V.D describes) or "signed"
+    # (eq. 35 as printed, clamped to u_eff >= u_hat: a growing uncertainty gives the long horizon)
+    uncertainty_rate: str = "magnitude"
+
+    def __post_init__(self) -> None:
+        if self.uncertainty_rate not in ("magnitude", "signed"):
+            raise ValueError(f"uncertainty_rate must be 'magnitude' or 'signed', got {self.uncertainty_rate!r}")
 
 
 def cv_transition(ts: float) -> NDArray[np.float64]:
@@ -172,7 +186,8 @@ def run_standoff(params: StandoffParams, rng: np.random.Generator, record: bool 
     distances = []
     for step in range(n_steps):
         if steps_left <= 0 or newly_seen:
-            speed_eff = horizon.effective_speed(p.speed, rate.rate, STANDOFF_HORIZON.w3)
+            speed_eff = horizon.effective_speed(p.speed, rate.rate, STANDOFF_HORIZON.w3,
+                                                magnitude=p.uncertainty_rate == "magnitude")
             t_plan = horizon.planning_horizon(STANDOFF_HORIZON, p.camera_range, p.speed, speed_eff, newly_seen)
             newly_seen = False
             n = horizon.n_stages(t_plan, p.ts)
@@ -216,7 +231,7 @@ def run_standoff(params: StandoffParams, rng: np.random.Generator, record: bool 
             epochs += 1
             in_view_epochs += int(any(seen))
             cov = np.linalg.inv(info)
-            rate.update(t, [0], cov[None])  # whole target state: see module docstring
+            rate.update(t, [0], cov[None, :2, :2])  # P_rel: target position relative to the exactly known aircraft
             info_costs.append(p.w_info0 / np.trace(info))
             if record:
                 log["snap_t"].append(t)

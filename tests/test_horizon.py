@@ -39,6 +39,14 @@ def test_effective_speed_clamped():
     assert effective_speed(10.0, -2.0, -1.0) == 12.0
 
 
+def test_effective_speed_magnitude_reacts_to_growth_and_decay():
+    for rate in (-2.0, 2.0):
+        assert effective_speed(10.0, rate, -1.0, magnitude=True) == 12.0
+    # where eq. 36 holds (rate <= 0) both forms agree
+    for rate in (0.0, -0.3, -7.0):
+        assert effective_speed(10.0, rate, -10.0, magnitude=True) == effective_speed(10.0, rate, -10.0)
+
+
 def test_control_horizon_is_a_fifth():
     assert control_steps(5.0, 0.05) == 20
     assert control_steps(1.5, 0.05) == 6

@@ -1,8 +1,19 @@
-"""Standoff tracking: the closed-form predicted trace against the explicit eq. 23 recursion."""
+"""Standoff tracking: the closed-form predicted trace against the explicit eq. 23 recursion; the horizon reading."""
+
+from dataclasses import replace
 
 import numpy as np
+import pytest
 
-from arhc.standoff import bearing_row, cv_transition, predicted_trace, propagated_trace
+from arhc.standoff import (
+    STANDOFF_HORIZON,
+    StandoffParams,
+    bearing_row,
+    cv_transition,
+    predicted_trace,
+    propagated_trace,
+    run_standoff,
+)
 
 TS, SIGMA = 0.5, 0.01
 
@@ -47,3 +58,26 @@ def test_bearing_row_is_the_bearing_gradient():
     eps = 1e-6
     fd = [(bearing(target + eps * e) - bearing(target - eps * e)) / (2 * eps) for e in np.eye(2)]
     np.testing.assert_allclose(bearing_row(sensor, target)[:2], fd, rtol=1e-6)
+
+
+def test_bad_uncertainty_rate_reading_named():
+    with pytest.raises(ValueError, match="uncertainty_rate"):
+        StandoffParams(uncertainty_rate="absolute")
+
+
+@pytest.mark.slow
+def test_horizon_shrinks_while_uncertainty_grows():
+    """Out of view the target's position uncertainty grows (velocity uncertainty, Q = 0); with the
+    magnitude reading that shortens the horizon, with eq. 35 as printed it gives the long one."""
+    params = StandoffParams(duration_s=30.0)
+    horizons = {}
+    for reading in ("magnitude", "signed"):
+        _, trace = run_standoff(replace(params, uncertainty_rate=reading), np.random.default_rng(0), record=True)
+        spread = np.sqrt(np.trace(trace["target_cov"], axis1=1, axis2=2))
+        growing = np.diff(spread) > 0.05  # m per vision epoch
+        # the horizon in force after each epoch of growth (planned at or after it)
+        horizons[reading] = trace["horizon_s"][1:][growing]
+        assert growing.sum() >= 5
+    long_horizon = STANDOFF_HORIZON.w2 * params.camera_range / params.speed
+    assert np.all(horizons["signed"] <= long_horizon + 1e-9)
+    assert np.mean(horizons["magnitude"]) < np.mean(horizons["signed"]) - 0.5
