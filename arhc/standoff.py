@@ -34,6 +34,7 @@ from . import dynamics, horizon
 from .sensors import Camera
 
 STANDOFF_HORIZON = horizon.HorizonSetting("Adapt", 0.5333, 2.6667, -10.0)
+CONSTRAINT_SUBSTEPS = 2  # standoff distance checked at this many points per planner stage
 
 
 @dataclass(frozen=True)
@@ -127,6 +128,19 @@ class StandoffPlanner:
         w = self.p.w_info0 * self.p.ts / (u.shape[-1] * self.p.ts)  # eq. 37 scaling
         return w * np.sum(1.0 / predicted_trace(base, both, self.p.ts, self.camera.sigma), axis=-1)
 
+    def standoff_gap(self, u: NDArray[np.float64], pose: NDArray[np.float64], target_now: NDArray[np.float64],
+                     velocity: NDArray[np.float64]) -> NDArray[np.float64]:
+        """Squared distance to the target minus the squared standoff radius, ``>= 0`` required.
+
+        Checked every half stage: between the 0.5 s stages a 10 m arc otherwise cuts ~0.5 m
+        inside the standoff circle.
+        """
+        sub = CONSTRAINT_SUBSTEPS
+        h = self.p.ts / sub
+        paths = dynamics.rollout(pose, np.repeat(u, sub, axis=-1), self.p.speed, h)
+        target_path = target_now + np.arange(1, paths.shape[-2])[:, None] * h * velocity
+        return np.sum((paths[..., 1:, :2] - target_path) ** 2, axis=-1) - self.p.standoff_radius**2
+
     def plan(self, pose, info, other_inv_r2, target_now, velocity, n, warm, rng) -> tuple[NDArray[np.float64], float]:
         p = self.p
         target_path = target_now + np.arange(n + 1)[:, None] * p.ts * velocity
@@ -137,9 +151,7 @@ class StandoffPlanner:
         if warm is not None:
             candidates.append(warm)
         cands = np.array(candidates)
-        paths = dynamics.rollout(pose, cands, p.speed, p.ts)
-        gap = np.sum((paths[:, 1:, :2] - target_path[1:]) ** 2, axis=-1) - p.standoff_radius**2
-        violation = np.maximum(-gap, 0.0).sum(axis=1)
+        violation = np.maximum(-self.standoff_gap(cands, pose, target_now, velocity), 0.0).sum(axis=1)
         cost = self.objective(cands, pose, base, other, target_path)
         best = cands[np.lexsort((cost, violation))[0]]
 
@@ -147,7 +159,7 @@ class StandoffPlanner:
             return float(self.objective(u, pose, base, other, target_path))
 
         def g(u):
-            return np.sum((dynamics.rollout(pose, u, p.speed, p.ts)[1:, :2] - target_path[1:]) ** 2, axis=-1) - p.standoff_radius**2
+            return self.standoff_gap(u, pose, target_now, velocity)
 
         res = minimize(f, best, method="SLSQP", bounds=[(-p.omega_max, p.omega_max)] * n,
                        constraints=[{"type": "ineq", "fun": g}], options={"ftol": 1e-10, "maxiter": 60})

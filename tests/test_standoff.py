@@ -81,3 +81,9 @@ def test_horizon_shrinks_while_uncertainty_grows():
     long_horizon = STANDOFF_HORIZON.w2 * params.camera_range / params.speed
     assert np.all(horizons["signed"] <= long_horizon + 1e-9)
     assert np.mean(horizons["magnitude"]) < np.mean(horizons["signed"]) - 0.5
+
+
+@pytest.mark.slow
+def test_standoff_distance_holds_between_stages():
+    metrics, _ = run_standoff(StandoffParams(duration_s=40.0), np.random.default_rng(1))
+    assert metrics["min_standoff_m"] >= StandoffParams().standoff_radius - 0.05  # 20 Hz truth, not just stages
