@@ -130,16 +130,23 @@ class StandoffPlanner:
 
     def standoff_gap(self, u: NDArray[np.float64], pose: NDArray[np.float64], target_now: NDArray[np.float64],
                      velocity: NDArray[np.float64]) -> NDArray[np.float64]:
-        """Squared distance to the target minus the squared standoff radius, ``>= 0`` required.
+        """Squared distance to the target minus the squared checkpoint radius, ``>= 0`` required.
 
-        Checked every half stage: between the 0.5 s stages a 10 m arc otherwise cuts ~0.5 m
-        inside the standoff circle.
+        The distance is checked every ``ts / CONSTRAINT_SUBSTEPS`` seconds, against a radius
+        enlarged so that the path *between* checkpoints keeps the standoff radius ``R`` too.  In
+        the target's frame a segment between checkpoints stays within ``s^2 / (8 r_turn)`` of its
+        chord (the aircraft's arc bulge, ``s = V h``; the target flies straight), and a chord no
+        longer than ``c = (V + |v|) h`` with both ends at ``>= sqrt(R^2 + c^2 / 4)`` from the
+        centre stays outside ``R``.  Without the margin a 10 m arc cut ~0.2 m inside the circle.
         """
-        sub = CONSTRAINT_SUBSTEPS
-        h = self.p.ts / sub
-        paths = dynamics.rollout(pose, np.repeat(u, sub, axis=-1), self.p.speed, h)
+        p = self.p
+        h = p.ts / CONSTRAINT_SUBSTEPS
+        chord = (p.speed + float(np.linalg.norm(velocity))) * h
+        bulge = (p.speed * h) ** 2 / (8.0 * p.speed / p.omega_max)
+        radius = np.hypot(p.standoff_radius, chord / 2.0) + bulge
+        paths = dynamics.rollout(pose, np.repeat(u, CONSTRAINT_SUBSTEPS, axis=-1), p.speed, h)
         target_path = target_now + np.arange(1, paths.shape[-2])[:, None] * h * velocity
-        return np.sum((paths[..., 1:, :2] - target_path) ** 2, axis=-1) - self.p.standoff_radius**2
+        return np.sum((paths[..., 1:, :2] - target_path) ** 2, axis=-1) - radius**2
 
     def plan(self, pose, info, other_inv_r2, target_now, velocity, n, warm, rng) -> tuple[NDArray[np.float64], float]:
         p = self.p

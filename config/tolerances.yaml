@@ -53,8 +53,8 @@ table2:
   comp_back: *matlab_seconds
   comp_there_ratio:
     - kind: factor
-      cells: {Adapt0: 2.0, Adapt1: 2.0, Adapt2: 2.0, Adapt3: 2.0}
-      reason: &compute_ratio_reason >-
+      cells: {Adapt3: 2.0}
+      reason: >-
         Compute relative to Short (ratio of mean CPU seconds) removes the machine and language,
         but not the optimiser: how SQP iterations scale with the number of stages (3 for Short,
         10 for Long) differs between fmincon and this planner, and re-plans are 3.3x more
@@ -62,18 +62,25 @@ table2:
         different compute regime.
     - kind: deviates
       cells: [Long]
-      reason: &long_short_deviation >-
-        Not reproduced (full run, 100 seeds): Long uses 0.82x (outbound) and 0.79x (return)
-        the planner CPU of Short, the paper 3.9x.  With analytic gradients (numba) one SLSQP
-        re-plan costs ~3 ms at 10 stages and ~1 ms at 3 stages (benchmarks/bench_planner.py),
+      reason: >-
+        Not reproduced (full runs, 100 seeds, on two machines): Long uses 0.79-0.84x (outbound)
+        and 0.77-0.81x (return) the planner CPU of Short, the paper 3.9x.  With analytic
+        gradients (numba) one SLSQP re-plan costs ~3 ms at 10 stages and ~1 ms at 3 stages (benchmarks/bench_planner.py),
         while Short re-plans 3.3x as often (control horizon 0.3 s vs 1 s); fmincon with
         finite-difference gradients grows much faster with the number of stages.
+    - kind: deviates
+      cells: [Adapt0, Adapt1, Adapt2]
+      reason: >-
+        Not reproduced (full runs, 100 seeds, on two machines): the adaptive settings use
+        0.98-1.15x the outbound planner CPU of Short, the paper 2.0-2.2x; at the edge of a
+        factor 2, which the machine's timing noise crossed.  Same cause as
+        table2.Long.comp_there_ratio (Adapt3's 1.0-1.1x against the paper's 1.13x agrees).
   comp_back_ratio:
     - kind: deviates
       cells: [Long, Adapt0, Adapt1, Adapt2, Adapt3]
       reason: >-
-        Not reproduced (full run): on the return leg every setting with long plans uses less
-        planner CPU than Short (ratios 0.79-0.88, paper 2.8-3.9); same cause as
+        Not reproduced (full runs on two machines): on the return leg every setting with long
+        plans uses less planner CPU than Short (ratios 0.77-0.95, paper 2.8-3.9); same cause as
         table2.Long.comp_there_ratio.
 
 table3:
@@ -136,22 +143,13 @@ table6:
     reason: The intercept weights are inputs of the reproduction (Table 6).
   W_nav0: *intercept_weights
   cap_m:
-    - kind: absolute
-      cells: {Case1: 5.0, Case3: 5.0}
-      reason: &cap_reason >-
-        The paper reports one run per case; its CAPs (0.2-5.8 m) are single draws of a quantity
-        that depends on the noise realisation.  Within 5 m of the paper's value (ours: mean over
-        seeds) means the run still intercepts the target as the paper's did.
-    - kind: deviates
-      cells: [Case2, Case4]
-      reason: >-
-        Not reproduced (full run, 100 seeds): mean CAP 7.5 m (Case2) and 7.1 m (Case4) against
-        the paper's single runs 2.3 m and 0.18 m.  Flying straight at the estimate gives
-        bearings along the line of sight only, so the target's range error (from the N(0, 40 I)
-        prior offset) is never observed: in seed 0 the along-line-of-sight error stays at
-        ~6 m from 4.5 s to the end and the vehicle reaches the *estimate* ~5 m short of the
-        target (results/traces/intercept/Case4/seed0000.npz).  Case1's information-seeking
-        turns observe the range and reach 1.2 m, as the paper argues.
+    kind: absolute
+    cells: {Case1: 5.0, Case2: 5.0, Case3: 5.0, Case4: 5.0}
+    reason: >-
+      The paper reports one run per case; its CAPs (0.2-5.8 m) are single draws of a quantity
+      that depends on the noise realisation.  Within 5 m of the paper's value (ours: mean over
+      seeds) means the run still intercepts the target as the paper's did.  Full run (100
+      seeds): Case1 1.25 m, Cases 2-4 0.82-0.85 m (medians 0.92 and 0.44-0.45 m).
   trace_P_final_m2:
     - kind: factor
       cells: {Case1: 2.0}
@@ -163,7 +161,8 @@ table6:
     - kind: deviates
       cells: [Case2, Case3, Case4]
       reason: >-
-        Not reproduced (full run): trace(P_rel,final) is 26-27 m^2 in Cases 2-4, the paper's
-        81-173 m^2 (4-7x smaller here); Case1 24 m^2 against 34 m^2 matches.  Our relative
-        covariance after 13 s of bearings is smaller than the paper's; its ordering (Case1
-        lowest) does hold in the mean.
+        Not reproduced (full run, 100 seeds): trace(P_rel,final) is 38 m^2 in Cases 2-4, the
+        paper's 81-173 m^2 (2-4.5x smaller here); Case1 24 m^2 against 34 m^2 is within the
+        factor.  Our relative covariance after 13 s of bearings is smaller than the paper's
+        (its prior and filter noise are not stated); the ordering (Case1 lowest, by 14 m^2)
+        does hold.

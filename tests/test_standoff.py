@@ -5,9 +5,12 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
+from arhc import dynamics
+from arhc.sensors import Camera
 from arhc.standoff import (
     STANDOFF_HORIZON,
     StandoffParams,
+    StandoffPlanner,
     bearing_row,
     cv_transition,
     predicted_trace,
@@ -86,4 +89,27 @@ def test_horizon_shrinks_while_uncertainty_grows():
 @pytest.mark.slow
 def test_standoff_distance_holds_between_stages():
     metrics, _ = run_standoff(StandoffParams(duration_s=40.0), np.random.default_rng(1))
-    assert metrics["min_standoff_m"] >= StandoffParams().standoff_radius - 0.05  # 20 Hz truth, not just stages
+    assert metrics["min_standoff_m"] >= StandoffParams().standoff_radius  # 20 Hz truth, not just checkpoints
+
+
+def test_checkpoints_outside_imply_whole_path_outside():
+    p = StandoffParams()
+    planner = StandoffPlanner(p, Camera(max_range=p.camera_range))
+    rng = np.random.default_rng(0)
+    velocity = np.array(p.target_velocity, dtype=float)
+    # grazing starts: 0-2 m outside the circle, any heading, bang-zero-bang turns
+    n, dense = 4, 100
+    kept = 0
+    for _ in range(4000):
+        angle, heading = rng.uniform(-np.pi, np.pi, 2)
+        r = p.standoff_radius + rng.uniform(0.0, 2.0)
+        pose = np.array([r * np.cos(angle), r * np.sin(angle), heading])
+        u = rng.choice([-p.omega_max, 0.0, p.omega_max], size=n)
+        if np.min(planner.standoff_gap(u, pose, np.zeros(2), velocity)) < 0:
+            continue
+        kept += 1
+        h = p.ts / dense
+        path = dynamics.rollout(pose, np.repeat(u, dense), p.speed, h)[:, :2]
+        target = np.arange(n * dense + 1)[:, None] * h * velocity
+        assert np.min(np.linalg.norm(path - target, axis=1)) >= p.standoff_radius
+    assert kept > 100
