@@ -65,9 +65,10 @@ table2:
       reason: >-
         Not reproduced (full runs, 100 seeds, on two machines): Long uses 0.79-0.84x (outbound)
         and 0.77-0.81x (return) the planner CPU of Short, the paper 3.9x.  With analytic
-        gradients (numba) one SLSQP re-plan costs ~3 ms at 10 stages and ~1 ms at 3 stages (benchmarks/bench_planner.py),
-        while Short re-plans 3.3x as often (control horizon 0.3 s vs 1 s); fmincon with
-        finite-difference gradients grows much faster with the number of stages.
+        gradients (numba) one SLSQP re-plan costs ~3 ms at 10 stages and ~1 ms at 3 stages
+        (benchmarks/bench_planner.py), while Short re-plans 3.3x as often (control horizon
+        0.3 s vs 1 s); fmincon with finite-difference gradients grows much faster with the
+        number of stages.
     - kind: deviates
       cells: [Adapt0, Adapt1, Adapt2]
       reason: >-
