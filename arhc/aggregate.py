@@ -86,11 +86,6 @@ class Bootstrap:
 
 
 # -- results -> tidy frames ------------------------------------------------------------------
-def load_results(paths: Iterable[str | Path]) -> list[dict[str, Any]]:
-    """Result objects from JSON files."""
-    return [json.loads(Path(path).read_text()) for path in paths]
-
-
 def _number(value: Any) -> float | int | bool:
     return math.nan if value is None else value
 

@@ -18,7 +18,6 @@ inconclusive otherwise.  No verdict is written down anywhere but computed here.
 
 from __future__ import annotations
 
-import json
 import math
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
@@ -31,6 +30,7 @@ import yaml
 from numpy.typing import NDArray
 
 from arhc.aggregate import Bootstrap
+from arhc.results import load_run, load_trace
 
 HOLDS, FAILS, INCONCLUSIVE, NOT_EVALUATED = "holds", "does not hold", "inconclusive", "not evaluated"
 NAV_LEGS = ("there", "back")
@@ -78,9 +78,8 @@ class Evidence:
         frames = [pd.read_csv(path) for path in legs]
         runs = []
         for npz, result_json in traces:
-            result = json.loads(Path(result_json).read_text())
-            with np.load(npz) as data:
-                runs.append(TracedRun(result["scenario"], result["setting"], int(result["seed"]), dict(data)))
+            result = load_run(result_json)
+            runs.append(TracedRun(result["scenario"], result["setting"], int(result["seed"]), load_trace(npz)))
         fig04_frame = cap_times = None
         if fig04 is not None:
             from arhc.bot import case_cap_times

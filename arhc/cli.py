@@ -7,35 +7,20 @@ message naming it, and writes no output file.
 from __future__ import annotations
 
 import argparse
-import json
-import math
 import os
+import signal
 import sys
 from pathlib import Path
-from typing import Any, Sequence
+from typing import Sequence
 
-import yaml
+# One BLAS/OpenMP thread, set before numpy loads: results must not depend on the caller's
+# shell (``missions.run_scenario`` also limits libraries already loaded, via threadpoolctl).
+for _variable in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ[_variable] = "1"
 
+import yaml  # noqa: E402
 
-def _jsonable(value: Any) -> Any:
-    """Plain JSON types; non-finite floats become ``None`` (strict JSON has no Infinity)."""
-    if isinstance(value, dict):
-        return {k: _jsonable(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [_jsonable(v) for v in value]
-    if hasattr(value, "item"):  # numpy scalar
-        value = value.item()
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    return value
-
-
-def write_json_atomic(path: Path, obj: dict[str, Any]) -> None:
-    """Write JSON through a temporary file and ``os.replace``."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(json.dumps(_jsonable(obj), indent=1, sort_keys=True) + "\n")
-    os.replace(tmp, path)
+from .outputs import OutputError, OutputSet, json_writer, npz_writer  # noqa: E402
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -53,26 +38,59 @@ def _parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _terminate(signum: int, frame: object) -> None:
+    raise SystemExit(128 + signum)  # unwinds like Ctrl-C, so temporary outputs are removed
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     args = _parser().parse_args(argv)
-    if args.command == "fig4":
-        from .bot import write_figure4_outputs
+    signal.signal(signal.SIGTERM, _terminate)
+    try:
+        if args.command == "fig4":
+            return _fig4(args.out)
+        return _run(args)
+    except (ValueError, OSError, yaml.YAMLError) as error:  # ParameterError and OutputError are ValueErrors
+        print(f"arhc {args.command}: error: {error}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print(f"arhc {args.command}: interrupted; nothing written", file=sys.stderr)
+        return 130
 
-        for path in write_figure4_outputs(args.out):
-            print(path)
-        return 0
 
+def _run(args: argparse.Namespace) -> int:
     from .missions import run_scenario
 
-    try:
-        params = yaml.safe_load(args.params.read_text()) if args.params else None
+    if args.params is None:
+        params = None
+    elif not args.params.is_file():
+        raise ValueError(f"--params {args.params}: no such file")
+    else:
+        params = yaml.safe_load(args.params.read_text())
         if params is not None and not isinstance(params, dict):
             raise ValueError(f"--params {args.params}: expected a mapping of parameter overrides")
-        result = run_scenario(args.scenario, args.setting, args.seed, params, trace_path=args.trace)
-    except (ValueError, OSError, yaml.YAMLError) as error:
-        print(f"arhc run: error: {error}", file=sys.stderr)
-        return 2
-    write_json_atomic(args.out, result)
+    outputs = OutputSet({"--out": args.out, "--trace": args.trace})
+    try:
+        run = run_scenario(args.scenario, args.setting, args.seed, params, record=args.trace is not None)
+        writers = {"--trace": npz_writer(run.trace)} if args.trace is not None else {}
+        outputs.commit({**writers, "--out": json_writer(run.result)})  # the result last: it marks completion
+    except BaseException:
+        outputs.discard()
+        raise
+    return 0
+
+
+def _fig4(out_dir: Path) -> int:
+    if out_dir.exists() and not out_dir.is_dir():
+        raise OutputError(f"--out {out_dir}: exists and is not a directory; give a folder")
+    outputs = OutputSet({"--out": out_dir / "fig04.csv"})  # the folder is creatable and writable
+    try:
+        from .bot import write_figure4_outputs
+
+        for path in write_figure4_outputs(out_dir):
+            print(path)
+    except BaseException:
+        outputs.discard()
+        raise
     return 0
 
 

@@ -2,7 +2,7 @@
 
 ``run_scenario(scenario, setting, seed)`` builds the world and the closed loop of one run and
 returns the result object of the JSON contract (see README).  Parameters the paper does not
-state have documented defaults in ``DEFAULTS`` and can be overridden (config/config.yaml).
+state have documented defaults in ``PARAMS`` (with the rule each value must satisfy) and can be overridden (config/config.yaml).
 """
 
 from __future__ import annotations
@@ -10,72 +10,76 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import asdict, dataclass
-from pathlib import Path
 from typing import Any, Callable
 
 import numpy as np
+from threadpoolctl import threadpool_limits
 
-from . import __version__, horizon
+from . import __version__, horizon, parameters
 from .costs import Weights
-from .planner import warm_up
+from .parameters import ANY_REAL, NON_NEGATIVE, POINT, POSITIVE, Choice, Count, Interval, Param, Spec
+from .planner import BACKENDS, warm_up
 from .sensors import Camera
 from .simulation import ClosedLoop, Leg, LoopConfig, World
-from .standoff import STANDOFF_HORIZON, StandoffParams, run_standoff
+from .standoff import STANDOFF_HORIZON, STANDOFF_PARAMS, StandoffParams, run_standoff
 from .world import make_forest, seed_streams
 
 NAV_SETTINGS = tuple(horizon.TABLE2)
 
 #: Shared parameters of the forest missions.  Values marked "assumed" are not in the paper.
-_FOREST = {
-    "n_trees": 100,
-    "x_range_m": [0.0, 300.0],
-    "y_range_m": [-100.0, 100.0],
-    "start_m": [0.0, -15.0],
-    "start_heading_rad": 0.0,  # assumed: facing +x, towards the goal side of the forest
-    "min_tree_spacing_m": 8.0,  # assumed: 2 r_safe, so safety discs do not merge into walls
-    "clear_radius_m": 10.0,  # assumed: no tree within 10 m of start or goal
-    "trunk_radius_m": 0.5,  # assumed: a collision is a true distance below it
-    "r_safe_m": 4.0,
-    "n_sigma": 3.0,
-    "backend": "slsqp",
+_FOREST: dict[str, Param] = {
+    "n_trees": Param(100, Count()),
+    "x_range_m": Param([0.0, 300.0], Interval()),
+    "y_range_m": Param([-100.0, 100.0], Interval()),
+    "start_m": Param([0.0, -15.0], POINT),
+    "start_heading_rad": Param(0.0, ANY_REAL),  # assumed: facing +x, towards the goal side of the forest
+    "min_tree_spacing_m": Param(8.0, NON_NEGATIVE),  # assumed: 2 r_safe, so safety discs do not merge into walls
+    "clear_radius_m": Param(10.0, NON_NEGATIVE),  # assumed: no tree within 10 m of start or goal
+    "trunk_radius_m": Param(0.5, NON_NEGATIVE),  # assumed: a collision is a true distance below it
+    "r_safe_m": Param(4.0, POSITIVE),
+    "n_sigma": Param(3.0, POSITIVE),
+    "backend": Param("slsqp", Choice(BACKENDS)),
 }
+_SAFETY = Param("fixed", Choice(("fixed", "mahalanobis")))
 
-DEFAULTS: dict[str, dict[str, Any]] = {
+
+def _weights(w_u0: float, w_nav0: float, w_info0: float) -> dict[str, Param]:
+    """Cost weights of a forest mission (eqs. 6-11); W_goal = W_nav0 and W_safe = 1e10 as in Table 1."""
+    values = {"w_u0": w_u0, "w_nav0": w_nav0, "w_goal": w_nav0, "w_safe": 1e10, "w_info0": w_info0}
+    return {key: Param(value, NON_NEGATIVE) for key, value in values.items()}
+
+
+PARAMS: dict[str, Spec] = {
     "nav-fixed": {
         **_FOREST,
-        "goal_m": [270.0, 0.0],
-        "goal_radius_m": 4.0,
-        "leg_time_limit_s": 120.0,  # assumed: > 4x the straight-line flight time
-        "safety": "fixed",
-        "weights": {"w_u0": 0.5, "w_nav0": 0.0037, "w_goal": 0.0037, "w_safe": 1e10, "w_info0": 0.0},  # Table 1
+        "goal_m": Param([270.0, 0.0], POINT),
+        "goal_radius_m": Param(4.0, POSITIVE),
+        "leg_time_limit_s": Param(120.0, POSITIVE),  # assumed: > 4x the straight-line flight time
+        "safety": _SAFETY,
+        "weights": _weights(0.5, 0.0037, 0.0),  # Table 1
     },
     "exploration": {
         **_FOREST,
-        "n_trees": 50,
-        "duration_s": 90.0,  # assumed: the paper does not state the exploration time
-        "prior_sigma2_m2": 40.0,  # P0 = 40 I m^2 and offsets ~ N(0, P0) (Sec. V.B)
-        "safety": "fixed",
-        "weights": {"w_u0": 0.0, "w_nav0": 0.0, "w_goal": 0.0, "w_safe": 1e10, "w_info0": 2e-5},  # Table 5
+        "n_trees": Param(50, Count()),
+        "duration_s": Param(90.0, POSITIVE),  # assumed: the paper does not state the exploration time
+        "prior_sigma2_m2": Param(40.0, POSITIVE),  # P0 = 40 I m^2 and offsets ~ N(0, P0) (Sec. V.B)
+        "safety": _SAFETY,
+        "weights": _weights(0.0, 0.0, 2e-5),  # Table 5
     },
     "intercept": {
-        "start_m": [0.0, -15.0],
-        "start_heading_rad": 0.0,
-        "target_m": [100.0, 50.0],  # true target position (Sec. V.C)
-        "target_prior_sigma2_m2": 40.0,  # assumed: estimate offset and P0 as in exploration
-        "camera_range_m": 110.0,
-        "duration_s": 13.0,
-        "goal_radius_m": 4.0,  # assumed: terminal set around the target estimate, as the navigation goal region
-        "backend": "slsqp",
+        "start_m": Param([0.0, -15.0], POINT),
+        "start_heading_rad": Param(0.0, ANY_REAL),
+        "target_m": Param([100.0, 50.0], POINT),  # true target position (Sec. V.C)
+        "target_prior_sigma2_m2": Param(40.0, POSITIVE),  # assumed: estimate offset and P0 as in exploration
+        "camera_range_m": Param(110.0, POSITIVE),
+        "duration_s": Param(13.0, POSITIVE),
+        "goal_radius_m": Param(4.0, POSITIVE),  # assumed: terminal set around the target estimate, as the navigation goal region
+        "backend": _FOREST["backend"],
     },
+    "standoff": STANDOFF_PARAMS,
 }
-DEFAULTS["standoff"] = {
-    k: (list(v) if isinstance(v, tuple) else v) for k, v in vars(StandoffParams()).items()
-}
-DEFAULTS["nav-mahalanobis"] = {**DEFAULTS["nav-fixed"], "safety": "mahalanobis"}
-DEFAULTS["nav-info"] = {
-    **DEFAULTS["nav-mahalanobis"],
-    "weights": {"w_u0": 0.5, "w_nav0": 0.0037, "w_goal": 0.0037, "w_safe": 1e10, "w_info0": 2e-5},  # Table 3
-}
+PARAMS["nav-mahalanobis"] = {**PARAMS["nav-fixed"], "safety": Param("mahalanobis", _SAFETY.rule)}
+PARAMS["nav-info"] = {**PARAMS["nav-mahalanobis"], "weights": _weights(0.5, 0.0037, 2e-5)}  # Table 3
 
 #: Table 6: (W_info0, W_nav0) of the intercept cases; all use w = (0.3, 1.0, -1.0).
 INTERCEPT_CASES = {"Case1": (2e-5, 0.0), "Case2": (2e-5, 3.7e-7), "Case3": (2e-5, 3.7e-5), "Case4": (2e-5, 3.7e-3)}
@@ -100,38 +104,16 @@ def check_scenario(scenario: str) -> None:
 def default_params(scenario: str) -> dict[str, Any]:
     """A deep copy of the scenario's default parameters."""
     check_scenario(scenario)
-    return _deep_copy(SCENARIOS[scenario].defaults())
+    return parameters.defaults(PARAMS[scenario])
 
 
 def resolve_params(scenario: str, params: dict[str, Any] | None) -> dict[str, Any]:
-    """Defaults overridden by ``params``; an unknown key or a wrongly typed value raises ValueError naming it."""
-    merged = default_params(scenario)
-    for key, value in (params or {}).items():
-        if key not in merged:
-            raise ValueError(f"unknown parameter {key!r} for scenario {scenario!r}; known: {sorted(merged)}")
-        default = merged[key]
-        if isinstance(default, dict):
-            if not isinstance(value, dict):
-                raise ValueError(f"parameter {key!r} must be a mapping")
-            for sub in value:
-                if sub not in default:
-                    raise ValueError(f"unknown parameter {key}.{sub!r}; known: {sorted(default)}")
-            merged[key] = {**default, **{k: float(v) for k, v in value.items()}}
-        elif isinstance(default, str):
-            merged[key] = str(value)
-        elif isinstance(default, list):
-            if not isinstance(value, (list, tuple)) or len(value) != len(default):
-                raise ValueError(f"parameter {key!r} must be a list of {len(default)} numbers")
-            merged[key] = [float(v) for v in value]
-        else:
-            merged[key] = type(default)(value)
-        if isinstance(merged[key], (int, float)) and not isinstance(merged[key], bool) and merged[key] < 0 and key != "start_heading_rad":
-            raise ValueError(f"parameter {key!r} must be >= 0, got {value}")
-    return merged
+    """Defaults overridden by ``params``, every value checked (``parameters.resolve``).
 
-
-def _deep_copy(d: dict[str, Any]) -> dict[str, Any]:
-    return {k: (_deep_copy(v) if isinstance(v, dict) else list(v) if isinstance(v, list) else v) for k, v in d.items()}
+    Raises ``ParameterError`` (a ``ValueError``) naming the key, the value and what is allowed.
+    """
+    check_scenario(scenario)
+    return parameters.resolve(PARAMS[scenario], params, f"scenario {scenario!r}")
 
 
 # -- builders ------------------------------------------------------------------------------
@@ -208,11 +190,10 @@ class Scenario:
     name: str
     world: str  # scenarios with the same world share forests seed by seed
     build: Callable[..., Any] | None
-    defaults: Callable[[], dict[str, Any]]
 
 
 SCENARIOS: dict[str, Scenario] = {
-    name: Scenario(name, world, build, (lambda n=name: DEFAULTS[n]))
+    name: Scenario(name, world, build)
     for name, world, build in (
         ("nav-fixed", "forest", build_navigation),
         ("nav-mahalanobis", "forest", build_navigation),
@@ -224,41 +205,53 @@ SCENARIOS: dict[str, Scenario] = {
 }
 
 
+@dataclass(frozen=True)
+class Run:
+    """What one run produces: the result object (JSON contract) and, if recorded, its trace arrays."""
+
+    result: dict[str, Any]
+    trace: dict[str, Any] | None
+
+
 def run_scenario(
     scenario: str,
     setting: str,
     seed: int,
     params: dict[str, Any] | None = None,
-    trace_path: str | Path | None = None,
-) -> dict[str, Any]:
-    """Run one (scenario, setting, seed) and return its result object (JSON contract)."""
+    record: bool = False,
+) -> Run:
+    """Run one (scenario, setting, seed); with ``record`` also return the trace for the figures.
+
+    Every input is checked before any work (a ``ValueError`` names what is wrong), and the
+    numerical libraries run single-threaded, so the same seed gives the same bits in the CLI,
+    in the pipeline and under any ``OPENBLAS_NUM_THREADS``.
+    """
     check_scenario(scenario)
     if setting not in settings(scenario):
         raise ValueError(f"unknown setting {setting!r} for scenario {scenario!r}; choose one of {settings(scenario)}")
-    if int(seed) != seed or seed < 0:
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
         raise ValueError(f"seed must be a non-negative integer, got {seed!r}")
     p = resolve_params(scenario, params)
+    threadpool_limits(1)  # multi-threaded BLAS sums in another order: other bits, other runs
     warm_up(p.get("backend", "slsqp"))  # keep one-off kernel loading out of the measured compute
     wall0 = time.perf_counter()
     rngs = seed_streams(SCENARIOS[scenario].world, int(seed))
     result: dict[str, Any] = {"scenario": scenario, "setting": setting, "seed": int(seed), "params": p}
     if scenario == "standoff":
-        metrics, trace = run_standoff(StandoffParams(**p), rngs["planner"], record=trace_path is not None)
+        metrics, trace = run_standoff(StandoffParams(**p), rngs["planner"], record=record)
         result["params"] = {**p, "horizon": asdict(STANDOFF_HORIZON)}
         result.update(metrics)
     else:
         config, world = SCENARIOS[scenario].build(p, setting, rngs)
         result["params"] = {**p, "weights": asdict(config.weights), "horizon": asdict(config.setting)}
-        loop = ClosedLoop(config, world, rngs, record=trace_path is not None)
+        loop = ClosedLoop(config, world, rngs, record=record)
         result["legs"] = loop.run()
         result.update(_mission_metrics(scenario, loop, world, result["legs"]))
-        trace = loop.trace() if trace_path is not None else {}
+        trace = loop.trace() if record else {}
     result["comp_s"] = float(sum(leg["comp_s"] for leg in result["legs"]))
     result["versions"] = {"arhc": __version__, "numpy": np.__version__}
     result["wall_s"] = time.perf_counter() - wall0
-    if trace_path is not None:
-        write_npz_atomic(Path(trace_path), trace)
-    return result
+    return Run(result, trace if record else None)
 
 
 def _mission_metrics(scenario: str, loop: ClosedLoop, world: World, legs: list[dict[str, Any]]) -> dict[str, Any]:
@@ -280,13 +273,3 @@ def _mission_metrics(scenario: str, loop: ClosedLoop, world: World, legs: list[d
             "trace_P_final_m2": float(np.trace(loop.slam.p_rel()[0])),
         }
     return {}
-
-
-def write_npz_atomic(path: Path, arrays: dict[str, Any]) -> None:
-    """Write an ``.npz`` via a temporary file and ``os.replace`` (no half-written outputs)."""
-    import os
-
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp.npz")
-    np.savez_compressed(tmp, **arrays)
-    os.replace(tmp, path)

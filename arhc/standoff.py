@@ -23,7 +23,7 @@ enters by its magnitude (``StandoffParams.uncertainty_rate``; ``horizon.effectiv
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field, fields
 from typing import Any
 
 import numpy as np
@@ -31,39 +31,48 @@ from numpy.typing import NDArray
 from scipy.optimize import minimize
 
 from . import dynamics, horizon
+from .parameters import FRACTION, NON_NEGATIVE, POINT, POSITIVE, Choice, Param, Real, Rule, Vector, check_value
 from .sensors import Camera
 
 STANDOFF_HORIZON = horizon.HorizonSetting("Adapt", 0.5333, 2.6667, -10.0)
 CONSTRAINT_SUBSTEPS = 2  # standoff distance checked at this many points per planner stage
 
 
+def _param(default: Any, rule: Rule) -> Any:
+    return field(default=default, metadata={"rule": rule})
+
+
 @dataclass(frozen=True)
 class StandoffParams:
     """Scenario constants; the starred ones are not stated in the paper (chosen, documented)."""
 
-    target_start: tuple[float, float] = (1100.0, 0.0)
-    target_velocity: tuple[float, float] = (15.0, 0.0)
-    sigma_p2: float = 10.0
-    sigma_v2: float = 1.0
-    aircraft1_start: tuple[float, float, float] = (1040.0, -60.0, 0.0)  # heading 0 (along the target's motion) *
-    aircraft2_start: tuple[float, float, float] = (1040.0, 500.0, 0.0)
-    speed: float = 20.0  # * faster than the 15 m/s target so it can keep up and circle
-    omega_max: float = 1.0
-    camera_range: float = 100.0  # * r_sense of eq. 34: T_plan between 2.7 s and 13.3 s at 20 m/s
-    standoff_radius: float = 40.0  # * minimum allowed aircraft-target distance
-    duration_s: float = 100.0
-    dt: float = 0.05
-    ts: float = 0.5
-    w_info0: float = 2e-5
-    control_fraction: float = 0.2
+    target_start: tuple[float, float] = _param((1100.0, 0.0), POINT)
+    target_velocity: tuple[float, float] = _param((15.0, 0.0), POINT)
+    sigma_p2: float = _param(10.0, POSITIVE)
+    sigma_v2: float = _param(1.0, POSITIVE)
+    aircraft1_start: tuple[float, float, float] = _param((1040.0, -60.0, 0.0), Vector(3))  # heading 0 (along the target's motion) *
+    aircraft2_start: tuple[float, float, float] = _param((1040.0, 500.0, 0.0), Vector(3))
+    speed: float = _param(20.0, POSITIVE)  # * faster than the 15 m/s target so it can keep up and circle
+    omega_max: float = _param(1.0, POSITIVE)
+    camera_range: float = _param(100.0, POSITIVE)  # * r_sense of eq. 34: T_plan between 2.7 s and 13.3 s at 20 m/s
+    standoff_radius: float = _param(40.0, NON_NEGATIVE)  # * minimum allowed aircraft-target distance
+    duration_s: float = _param(100.0, POSITIVE)
+    dt: float = _param(0.05, Real(0.0, open_low=True, high=0.5))  # at most the 2 Hz camera interval
+    ts: float = _param(0.5, POSITIVE)
+    w_info0: float = _param(2e-5, NON_NEGATIVE)
+    control_fraction: float = _param(0.2, FRACTION)
     # * how the uncertainty rate enters eq. 35: "magnitude" (u_hat + |w3| |rate|: the horizon
     # shrinks while the estimate changes fast either way, as Sec. V.D describes) or "signed"
     # (eq. 35 as printed, clamped to u_eff >= u_hat: a growing uncertainty gives the long horizon)
-    uncertainty_rate: str = "magnitude"
+    uncertainty_rate: str = _param("magnitude", Choice(("magnitude", "signed")))
 
     def __post_init__(self) -> None:
-        if self.uncertainty_rate not in ("magnitude", "signed"):
-            raise ValueError(f"uncertainty_rate must be 'magnitude' or 'signed', got {self.uncertainty_rate!r}")
+        for spec in fields(self):
+            check_value(spec.name, spec.metadata["rule"], getattr(self, spec.name), "StandoffParams")
+
+
+#: The standoff scenario's parameters (defaults and rules of ``StandoffParams``).
+STANDOFF_PARAMS: dict[str, Param] = {spec.name: Param(spec.default, spec.metadata["rule"]) for spec in fields(StandoffParams)}
 
 
 def cv_transition(ts: float) -> NDArray[np.float64]:

@@ -18,7 +18,6 @@ have, is an error: nothing passes by omission.  A cell without a regenerated val
 
 from __future__ import annotations
 
-import json
 import math
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
@@ -29,6 +28,7 @@ import pandas as pd
 import yaml
 
 from arhc.aggregate import DERIVED_COLUMNS, read_frame
+from arhc.results import load_run
 
 KINDS = ("exact", "relative", "absolute", "factor", "not_compared", "deviates")
 #: Kinds that carry no pass/fail verdict, and the kinds whose `cells` is a plain list of rows.
@@ -191,7 +191,7 @@ def compare_reruns(pairs: Iterable[tuple[str | Path, str | Path]]) -> pd.DataFra
     """Each trace re-run against the batch result of the same seed: identical apart from timings?"""
     rows = []
     for rerun, batch in pairs:
-        difference = first_difference(json.loads(Path(rerun).read_text()), json.loads(Path(batch).read_text()))
+        difference = first_difference(load_run(rerun), load_run(batch))
         rows.append({"rerun": str(rerun), "batch": str(batch), "identical": difference is None, "difference": difference or ""})
     return pd.DataFrame(rows, columns=["rerun", "batch", "identical", "difference"])
 

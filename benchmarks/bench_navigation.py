@@ -24,7 +24,7 @@ def main(n_seeds: int = 5) -> None:
         cpu, planner = [], []
         for seed in range(n_seeds):
             t0 = time.process_time()
-            result = run_scenario("nav-fixed", setting, seed)
+            result = run_scenario("nav-fixed", setting, seed).result
             cpu.append(time.process_time() - t0)
             planner.append(result["comp_s"])
         rows[setting] = (np.median(cpu), np.max(cpu), np.mean(planner))

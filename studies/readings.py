@@ -10,8 +10,6 @@ Each line is one variant: statistics over seeds ``0 .. seeds-1`` of the regular 
 from __future__ import annotations
 
 import argparse
-import tempfile
-from pathlib import Path
 
 import numpy as np
 
@@ -21,7 +19,7 @@ from arhc.missions import INTERCEPT_CASES, run_scenario
 def intercept(seeds: int) -> None:
     for label, radius in (("terminal set 4 m (default)", 4.0), ("no terminal set", 0.0)):
         for case in INTERCEPT_CASES:
-            runs = [run_scenario("intercept", case, s, {"goal_radius_m": radius}) for s in range(seeds)]
+            runs = [run_scenario("intercept", case, s, {"goal_radius_m": radius}).result for s in range(seeds)]
             cap = np.array([r["cap_m"] for r in runs])
             trace = np.array([r["trace_P_final_m2"] for r in runs])
             print(f"intercept {label:27s} {case}: CAP mean {cap.mean():5.2f} median {np.median(cap):5.2f} "
@@ -31,15 +29,12 @@ def intercept(seeds: int) -> None:
 def standoff(seeds: int, fraction: float = 0.25) -> None:
     for reading in ("magnitude", "signed"):
         gaps, in_view = [], []
-        with tempfile.TemporaryDirectory() as folder:
-            for s in range(seeds):
-                path = Path(folder) / f"{s}.npz"
-                result = run_scenario("standoff", "Adapt", s, {"uncertainty_rate": reading}, trace_path=path)
-                trace = np.load(path)
-                t, h = trace["snap_t"], trace["horizon_s"]
-                span = t.max() - t.min()
-                gaps.append(h[t >= t.max() - fraction * span].mean() - h[t <= t.min() + fraction * span].mean())
-                in_view.append(result["in_view_fraction"])
+        for s in range(seeds):
+            run = run_scenario("standoff", "Adapt", s, {"uncertainty_rate": reading}, record=True)
+            t, h = run.trace["snap_t"], run.trace["horizon_s"]
+            span = t.max() - t.min()
+            gaps.append(h[t >= t.max() - fraction * span].mean() - h[t <= t.min() + fraction * span].mean())
+            in_view.append(run.result["in_view_fraction"])
         gaps = np.array(gaps)
         print(f"standoff uncertainty_rate={reading:9s}: horizon last minus first {fraction:.0%} mean {gaps.mean():+.2f} s "
               f"(min {gaps.min():+.2f}, max {gaps.max():+.2f}, positive in {np.sum(gaps > 0)}/{seeds}); "

@@ -14,12 +14,11 @@ pytestmark = pytest.mark.slow
 
 
 @pytest.fixture(scope="module")
-def traces(tmp_path_factory):
-    folder = tmp_path_factory.mktemp("traces")
+def traces():
     out = {}
     for setting in ("Short", "Long", "Adapt0", "Adapt1", "Adapt3"):
-        result = run_scenario("nav-fixed", setting, 0, trace_path=folder / f"{setting}.npz")
-        out[setting] = (result, dict(np.load(folder / f"{setting}.npz")))
+        run = run_scenario("nav-fixed", setting, 0, record=True)
+        out[setting] = (run.result, run.trace)
     return out
 
 
@@ -56,7 +55,7 @@ def test_same_seed_same_result_apart_from_timing():
         legs = [{k: v for k, v in leg.items() if k != "comp_s"} for leg in result["legs"]]
         return {**{k: v for k, v in result.items() if k not in ("wall_s", "comp_s", "legs")}, "legs": legs}
 
-    a, b = run_scenario("nav-fixed", "Adapt2", 1), run_scenario("nav-fixed", "Adapt2", 1)
+    a, b = run_scenario("nav-fixed", "Adapt2", 1).result, run_scenario("nav-fixed", "Adapt2", 1).result
     assert json.dumps(strip(a), sort_keys=True) == json.dumps(strip(b), sort_keys=True)
 
 

@@ -77,6 +77,9 @@ def snakemake(*args: str, configfile: Path | None = None) -> subprocess.Complete
         ({"seeds": {"count": 15}}, "config seeds: first (0) and count (15) must be multiples of batch_size (10)"),
         ({"scenarios": {"nav-fixed": {"params": {"n_treez": 3}}}}, "config scenarios.nav-fixed.params: unknown parameter 'n_treez'"),
         ({"figures": {"fig05": {"seed": 7}}}, "config figures.fig05"),
+        ({"scenarios": {"standoff": {"params": {"dt": 0}}}}, "config scenarios.standoff.params: parameter 'dt'"),
+        ({"scenarios": {"nav-fixed": {"params": {"leg_time_limit_s": float("inf")}}}}, "parameter 'leg_time_limit_s'"),
+        ({"scenarios": {"nav-fixed": {"params": {"safety": "bogus"}}}}, "parameter 'safety'"),
     ],
 )
 def test_bad_config_stops_before_any_job(tmp_path: Path, overlay: dict, named: str) -> None:

@@ -108,9 +108,12 @@ def test_paper_values_are_the_printed_numbers() -> None:
 
 
 def test_reruns_ignore_timing_only(tmp_path) -> None:
-    base = {"seed": 1, "comp_s": 1.0, "wall_s": 2.0, "legs": [{"name": "there", "cost": 5.0, "comp_s": 0.5}]}
-    same = {**base, "comp_s": 9.0, "wall_s": 9.0, "legs": [{"name": "there", "cost": 5.0, "comp_s": 7.0}]}
-    other = {**base, "legs": [{"name": "there", "cost": 5.5, "comp_s": 0.5}]}
+    leg = {"name": "there", "cost": 5.0, "comp_s": 0.5, "replans": 3, "fallbacks": 0, "reached": True,
+           "collisions": 0, "min_clearance_m": 2.0, "sim_time_s": 30.0, "mean_horizon_s": 2.0}
+    base = {"scenario": "nav-fixed", "setting": "Long", "seed": 1, "params": {}, "versions": {},
+            "comp_s": 1.0, "wall_s": 2.0, "legs": [leg]}
+    same = {**base, "comp_s": 9.0, "wall_s": 9.0, "legs": [{**leg, "comp_s": 7.0}]}
+    other = {**base, "legs": [{**leg, "cost": 5.5}]}
     for name, obj in (("base", base), ("same", same), ("other", other)):
         (tmp_path / f"{name}.json").write_text(json.dumps(obj))
     frame = tolerance.compare_reruns([(tmp_path / "same.json", tmp_path / "base.json"), (tmp_path / "other.json", tmp_path / "base.json")])

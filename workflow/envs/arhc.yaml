@@ -19,3 +19,4 @@ dependencies:
       - matplotlib==3.11.2
       - pyyaml==6.0.4
       - snakemake==9.27.1
+      - threadpoolctl==3.8.0

@@ -3,10 +3,11 @@
 import sys
 
 from arhc import aggregate
+from arhc.results import load_runs
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 
-results = aggregate.load_results(snakemake.input.runs)
+results = load_runs(snakemake.input.runs)  # a damaged file fails here, naming it and the fix
 aggregate.write_frame(aggregate.legs_frame(results), snakemake.output.legs)
 aggregate.write_json(aggregate.effective_params(results), snakemake.output.params)
 print(f"{len(results)} runs -> {snakemake.output.legs}")

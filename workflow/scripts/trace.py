@@ -1,15 +1,14 @@
-"""Re-run one (scenario, setting, seed) writing its trace (.npz) and result JSON."""
+"""Re-run one (scenario, setting, seed) writing its trace (.npz) and result JSON together."""
 
 import sys
-from pathlib import Path
 
-from arhc.cli import write_json_atomic
 from arhc.missions import run_scenario
+from arhc.outputs import OutputSet, json_writer, npz_writer
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w", buffering=1)
 
-params = dict(snakemake.params.overrides)
 w = snakemake.wildcards
-result = run_scenario(w.scenario, w.setting, int(w.seed), params, trace_path=snakemake.output.trace)
-write_json_atomic(Path(snakemake.output.result), result)
-print(f"{w.scenario} {w.setting} seed {int(w.seed)}: wall {result['wall_s']:.2f} s")
+run = run_scenario(w.scenario, w.setting, int(w.seed), dict(snakemake.params.overrides), record=True)
+outputs = OutputSet({"trace": snakemake.output.trace, "result": snakemake.output.result})
+outputs.commit({"trace": npz_writer(run.trace), "result": json_writer(run.result)})
+print(f"{w.scenario} {w.setting} seed {int(w.seed)}: wall {run.result['wall_s']:.2f} s")

@@ -1,0 +1,213 @@
+"""Bad input fails before any work, naming the problem; failures leave nothing behind.
+
+The parameter fuzz is generated from each scenario's own declaration (``missions.PARAMS``):
+every key gets values its rule must refuse (wrong type, non-finite, out of range), so a key
+added later is fuzzed too.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from arhc.cli import main
+from arhc.missions import PARAMS, resolve_params
+from arhc.parameters import Choice, Count, Interval, Param, ParameterError, Real, Vector
+from arhc.results import DamagedResult, load_run, load_runs
+
+ARHC = [sys.executable, "-m", "arhc.cli"]
+
+
+def refused_values(rule: Any) -> list[Any]:
+    """Values ``rule`` must refuse."""
+    common = [None, True, [1.0, 2.0, 3.0, 4.0], {"a": 1}]
+    if isinstance(rule, Real):
+        out = common + ["abc", math.inf, -math.inf, math.nan]
+        if rule.low is not None:
+            out.append(rule.low if rule.open_low else rule.low - 1.0)
+        if rule.high is not None:
+            out.append(rule.high * 2 + 1.0)
+        return out
+    if isinstance(rule, Count):
+        return common + [2.7, "3", rule.low - 1, math.inf]
+    if isinstance(rule, Choice):
+        return [None, True, 3, "bogus"]
+    if isinstance(rule, Vector):
+        return [None, 1.0, [0.0] * (rule.n + 1), [None] * rule.n, [math.inf] * rule.n, ["x"] * rule.n]
+    if isinstance(rule, Interval):
+        return [None, [1.0], [300.0, 0.0], [5.0, 5.0], [0.0, math.inf]]
+    raise AssertionError(f"no refused values for {rule!r}")
+
+
+def fuzz_cases() -> list[tuple[str, str, dict[str, Any]]]:
+    """(scenario, dotted key, override) for every refused value of every parameter."""
+    cases = []
+    for scenario, spec in PARAMS.items():
+        for key, entry in spec.items():
+            group = entry.items() if isinstance(entry, dict) else [(None, entry)]
+            for sub, param in group:
+                assert isinstance(param, Param)
+                for value in refused_values(param.rule):
+                    name = key if sub is None else f"{key}.{sub}"
+                    cases.append((scenario, name, {key: value} if sub is None else {key: {sub: value}}))
+    return cases
+
+
+@pytest.mark.parametrize(("scenario", "key", "override"), fuzz_cases(), ids=lambda v: str(v)[:40])
+def test_every_refused_value_is_named(scenario: str, key: str, override: dict) -> None:
+    with pytest.raises(ParameterError, match=f"parameter '{key}'"):
+        resolve_params(scenario, override)
+
+
+def test_defaults_pass_their_own_rules() -> None:
+    for scenario in PARAMS:
+        assert resolve_params(scenario, None) == resolve_params(scenario, resolve_params(scenario, None))
+
+
+def test_integral_floats_and_numeric_strings_are_accepted() -> None:
+    p = resolve_params("nav-fixed", {"n_trees": 20.0, "weights": {"w_safe": "1e10"}})  # PyYAML reads 1e10 as a string
+    assert p["n_trees"] == 20 and isinstance(p["n_trees"], int) and p["weights"]["w_safe"] == 1e10
+
+
+def run_args(tmp_path: Path, *extra: str, scenario: str = "intercept", setting: str = "Case4") -> list[str]:
+    return ["run", "--scenario", scenario, "--setting", setting, "--seed", "0", *extra]
+
+
+def left_behind(folder: Path) -> list[Path]:
+    return sorted(p for p in folder.rglob("*") if p.name != "p.yaml")
+
+
+# Rows of the reliability audit: a params file -> the key the message must name.
+AUDIT_PARAMS = [
+    ("nav-fixed", "n_trees: null", "n_trees"),
+    ("nav-fixed", "weights: {w_u0: null}", "weights.w_u0"),
+    ("nav-fixed", "n_trees: [1, 2]", "n_trees"),
+    ("nav-fixed", "start_m: [null, 0]", "start_m"),
+    ("nav-fixed", "leg_time_limit_s: .inf", "leg_time_limit_s"),
+    ("exploration", "duration_s: .inf", "duration_s"),
+    ("standoff", "dt: 0", "dt"),
+    ("standoff", "ts: 0", "ts"),
+    ("standoff", "speed: 0", "speed"),
+    ("nav-fixed", "safety: bogus", "safety"),
+    ("nav-fixed", "n_trees: 2.7", "n_trees"),
+    ("nav-fixed", "n_trees: true", "n_trees"),
+    ("nav-fixed", "leg_time_limit_s: 0", "leg_time_limit_s"),
+    ("nav-fixed", "goal_radius_m: 0", "goal_radius_m"),
+    ("nav-fixed", "leg_time_limit_s: abc", "leg_time_limit_s"),
+    ("nav-fixed", "leg_time_limit_s: .nan", "leg_time_limit_s"),
+    ("nav-fixed", "x_range_m: [300, 0]", "x_range_m"),
+]
+
+
+@pytest.mark.parametrize(("scenario", "text", "key"), AUDIT_PARAMS)
+def test_cli_names_the_bad_parameter_and_writes_nothing(tmp_path: Path, capsys, scenario: str, text: str, key: str) -> None:
+    params = tmp_path / "p.yaml"
+    params.write_text(text + "\n")
+    setting = {"nav-fixed": "Long", "exploration": "Long", "standoff": "Adapt"}[scenario]
+    argv = ["run", "--scenario", scenario, "--setting", setting, "--seed", "0", "--params", str(params),
+            "--out", str(tmp_path / "out" / "run.json"), "--trace", str(tmp_path / "out" / "run.npz")]
+    assert main(argv) == 2
+    assert f"parameter '{key}'" in capsys.readouterr().err
+    assert left_behind(tmp_path) == []
+
+
+@pytest.mark.parametrize("target", ["/proc/x.json", "directory", "/proc/new/x.json"])
+def test_unwritable_or_directory_out_fails_before_simulating(tmp_path: Path, capsys, target: str) -> None:
+    out = tmp_path if target == "directory" else Path(target)
+    trace = tmp_path / "deep" / "run.npz"
+    start = time.process_time()
+    assert main(["run", "--scenario", "exploration", "--setting", "Long", "--seed", "0",
+                 "--out", str(out), "--trace", str(trace)]) == 2
+    assert time.process_time() - start < 1.0  # refused at once: an exploration run takes seconds
+    assert "--out" in capsys.readouterr().err
+    assert left_behind(tmp_path) == []
+
+
+def test_out_and_trace_are_written_together(tmp_path: Path) -> None:
+    out, trace = tmp_path / "a" / "run.json", tmp_path / "b" / "run.npz"
+    assert main(run_args(tmp_path, "--out", str(out), "--trace", str(trace))) == 0
+    assert load_run(out)["scenario"] == "intercept"
+    assert {p.name for p in left_behind(tmp_path) if p.is_file()} == {"run.json", "run.npz"}
+
+
+@pytest.mark.parametrize("target", ["/proc/fig", "file"])
+def test_fig4_refuses_a_bad_folder(tmp_path: Path, capsys, target: str) -> None:
+    out = tmp_path / "existing.txt" if target == "file" else Path(target)
+    if target == "file":
+        out.write_text("keep me\n")
+    assert main(["fig4", "--out", str(out)]) == 2
+    assert "--out" in capsys.readouterr().err
+    assert [p.name for p in left_behind(tmp_path)] == (["existing.txt"] if target == "file" else [])
+
+
+@pytest.mark.parametrize("interrupt", [signal.SIGINT, signal.SIGTERM])
+def test_an_interrupted_run_leaves_nothing(tmp_path: Path, interrupt: signal.Signals) -> None:
+    out = tmp_path / "new" / "run.json"
+    command = [*ARHC, "run", "--scenario", "exploration", "--setting", "Long", "--seed", "0",
+               "--out", str(out), "--trace", str(tmp_path / "new" / "run.npz")]
+    process = subprocess.Popen(command, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 60
+    while not out.parent.exists() and time.monotonic() < deadline:  # the folder exists once outputs are checked
+        time.sleep(0.05)
+    time.sleep(0.5)
+    process.send_signal(interrupt)
+    _, err = process.communicate(timeout=60)
+    assert process.returncode == 128 + interrupt, err
+    assert left_behind(tmp_path) == []
+
+
+def test_damaged_result_is_named_with_its_fix(tmp_path: Path) -> None:
+    good = tmp_path / "seed0000.json"
+    assert main(run_args(tmp_path, "--out", str(good))) == 0
+    text = good.read_text()
+    damaged = tmp_path / "seed0001.json"
+    damaged.write_text(text[: len(text) // 2])
+    with pytest.raises(DamagedResult, match=r"seed0001\.json: not a complete run result .*delete it and rerun"):
+        load_runs([good, damaged])
+    incomplete = json.loads(text)
+    del incomplete["legs"][0]["cost"]
+    damaged.write_text(json.dumps(incomplete))
+    with pytest.raises(DamagedResult, match=r"seed0001\.json: .*legs\[0\]\.cost missing"):
+        load_runs([good, damaged])
+
+
+def test_same_bits_under_any_blas_thread_setting(tmp_path: Path) -> None:
+    """Exploration (a 150-state SLAM, BLAS-heavy) gives the same result with 1 and 2 BLAS threads."""
+    results = []
+    for threads in ("1", "2"):
+        out = tmp_path / f"threads{threads}.json"
+        env = {**os.environ, "OPENBLAS_NUM_THREADS": threads, "OMP_NUM_THREADS": threads}
+        subprocess.run([*ARHC, "run", "--scenario", "exploration", "--setting", "Adapt1", "--seed", "1", "--out", str(out)],
+                       check=True, env=env, timeout=300)
+        results.append(json.loads(out.read_text()))
+    for result in results:
+        result.pop("wall_s"), result.pop("comp_s")
+        for leg in result["legs"]:
+            leg.pop("comp_s")
+    assert results[0] == results[1]
+
+
+def test_run_scenario_pins_blas_threads_of_an_importing_process() -> None:
+    """Inside a process whose BLAS already runs 2 threads, a run gives the single-thread bits."""
+    from threadpoolctl import threadpool_limits
+
+    from arhc.missions import run_scenario
+
+    def strip(result: dict) -> dict:
+        return {k: v for k, v in result.items() if k not in ("wall_s", "comp_s", "legs")}
+
+    with threadpool_limits(2):
+        two = run_scenario("exploration", "Adapt1", 1, {"duration_s": 20.0}).result
+    with threadpool_limits(1):
+        one = run_scenario("exploration", "Adapt1", 1, {"duration_s": 20.0}).result
+    assert strip(one) == strip(two)
+
