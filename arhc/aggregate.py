@@ -190,15 +190,13 @@ def weights_table(table: str, params: Mapping[str, Mapping[str, Any]], paper: Ma
     return pd.DataFrame(cells, columns=CELL_COLUMNS)
 
 
-def table2(frame: pd.DataFrame, paper: Mapping[str, Any], boot: Bootstrap) -> pd.DataFrame:
-    """Table 2 (nav-fixed): horizon presets, mean final cost and compute per leg, compute / Short."""
-    from arhc.horizon import TABLE2
-
+def table2(frame: pd.DataFrame, params: Mapping[str, Mapping[str, Any]], paper: Mapping[str, Any], boot: Bootstrap) -> pd.DataFrame:
+    """Table 2 (nav-fixed): horizon presets (as the runs recorded them), mean final cost and compute per leg, compute / Short."""
     cells = []
     for row in _rows(frame["setting"], paper, "table2"):
-        preset = TABLE2[row]
+        preset = params[row]["horizon"]
         for column in ("w1", "w2", "w3"):
-            cells.append(_parameter_cell("table2", row, column, "preset", paper[row][column], getattr(preset, column)))
+            cells.append(_parameter_cell("table2", row, column, "preset", paper[row][column], preset[column]))
         for leg in ("there", "back"):
             cells.append(_cell("table2", row, f"cost_{leg}", "mean", paper[row][f"cost_{leg}"], metric_values(frame, row, leg, "cost"), boot))
             cells.append(_cell("table2", row, f"comp_{leg}", "mean", paper[row][f"comp_{leg}"], metric_values(frame, row, leg, "comp_s"), boot))
@@ -238,15 +236,13 @@ def table4(with_info: pd.DataFrame, without_info: pd.DataFrame, paper: Mapping[s
     return pd.DataFrame(cells, columns=CELL_COLUMNS)
 
 
-def table6(frame: pd.DataFrame, paper: Mapping[str, Any], boot: Bootstrap) -> pd.DataFrame:
-    """Table 6: intercept weights, mean closest approach (CAP) and final covariance trace per case."""
-    from arhc.missions import INTERCEPT_CASES
-
+def table6(frame: pd.DataFrame, params: Mapping[str, Mapping[str, Any]], paper: Mapping[str, Any], boot: Bootstrap) -> pd.DataFrame:
+    """Table 6: intercept weights (as the runs recorded them), mean closest approach (CAP) and final covariance trace per case."""
     cells = []
     for row in _rows(frame["setting"], paper, "table6"):
-        w_info0, w_nav0 = INTERCEPT_CASES[row]
-        for column, value in (("W_info0", w_info0), ("W_nav0", w_nav0)):
-            cells.append(_parameter_cell("table6", row, column, "preset", paper[row][column], value))
+        weights = params[row]["weights"]
+        for column, key in (("W_info0", "w_info0"), ("W_nav0", "w_nav0")):
+            cells.append(_parameter_cell("table6", row, column, "preset", paper[row][column], weights[key]))
         for column in ("cap_m", "trace_P_final_m2"):
             cells.append(_cell("table6", row, column, "mean", paper[row][column], metric_values(frame, row, "intercept", column), boot))
     return pd.DataFrame(cells, columns=CELL_COLUMNS)
@@ -266,19 +262,22 @@ def build_table(
         if scenario not in legs or scenario not in params:
             raise ValueError(f"{table} needs the results of scenario {scenario!r}")
 
+    def effective(scenario: str) -> dict[str, dict[str, Any]]:
+        return json.loads(Path(params[scenario]).read_text())
+
     if table in WEIGHT_TABLES:
         needs(WEIGHT_TABLES[table])
-        return weights_table(table, json.loads(Path(params[WEIGHT_TABLES[table]]).read_text()), reference)
+        return weights_table(table, effective(WEIGHT_TABLES[table]), reference)
     if table == "table2":
         needs("nav-fixed")
-        return table2(read_frame(legs["nav-fixed"]), reference, bootstrap)
+        return table2(read_frame(legs["nav-fixed"]), effective("nav-fixed"), reference, bootstrap)
     if table == "table4":
         needs("nav-info")
         needs("nav-mahalanobis")
         return table4(read_frame(legs["nav-info"]), read_frame(legs["nav-mahalanobis"]), reference, bootstrap)
     if table == "table6":
         needs("intercept")
-        return table6(read_frame(legs["intercept"]), reference, bootstrap)
+        return table6(read_frame(legs["intercept"]), effective("intercept"), reference, bootstrap)
     raise ValueError(f"unknown table {table!r}; choose one of table1 ... table6")
 
 

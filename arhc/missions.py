@@ -89,11 +89,7 @@ INTERCEPT_HORIZON = horizon.HorizonSetting("intercept", 0.3, 1.0, -1.0)
 def settings(scenario: str) -> list[str]:
     """Setting names valid for ``scenario``."""
     check_scenario(scenario)
-    if scenario == "intercept":
-        return list(INTERCEPT_CASES)
-    if scenario == "standoff":
-        return ["Adapt"]
-    return list(NAV_SETTINGS)
+    return list(SCENARIOS[scenario].settings)
 
 
 def check_scenario(scenario: str) -> None:
@@ -104,7 +100,7 @@ def check_scenario(scenario: str) -> None:
 def default_params(scenario: str) -> dict[str, Any]:
     """A deep copy of the scenario's default parameters."""
     check_scenario(scenario)
-    return parameters.defaults(PARAMS[scenario])
+    return parameters.defaults(SCENARIOS[scenario].params)
 
 
 def resolve_params(scenario: str, params: dict[str, Any] | None) -> dict[str, Any]:
@@ -113,7 +109,7 @@ def resolve_params(scenario: str, params: dict[str, Any] | None) -> dict[str, An
     Raises ``ParameterError`` (a ``ValueError``) naming the key, the value and what is allowed.
     """
     check_scenario(scenario)
-    return parameters.resolve(PARAMS[scenario], params, f"scenario {scenario!r}")
+    return parameters.resolve(SCENARIOS[scenario].params, params, f"scenario {scenario!r}")
 
 
 # -- builders ------------------------------------------------------------------------------
@@ -185,22 +181,77 @@ def build_intercept(p: dict[str, Any], setting: str, rngs: dict[str, np.random.G
     return _loop(q, INTERCEPT_HORIZON, legs, camera=camera), world
 
 
+# -- simulations: a scenario's parameters and setting -> its result fields and trace ---------
+Simulate = Callable[[dict[str, Any], str, dict[str, np.random.Generator], bool], tuple[dict[str, Any], dict[str, Any]]]
+Metrics = Callable[[ClosedLoop, World, list[dict[str, Any]]], dict[str, Any]]
+
+
+def _no_metrics(loop: ClosedLoop, world: World, legs: list[dict[str, Any]]) -> dict[str, Any]:
+    return {}
+
+
+def _exploration_metrics(loop: ClosedLoop, world: World, legs: list[dict[str, Any]]) -> dict[str, Any]:
+    legs[0]["cost"] = legs[0]["info_cost"]  # no goal: the mission's cost is its information cost
+    slam = loop.slam
+    err = np.linalg.norm(slam.landmark_positions() - world.landmarks[slam.landmark_ids], axis=1)
+    prior_err = np.linalg.norm(world.prior_means - world.landmarks, axis=1)
+    return {
+        "final_mean_error_m": float(err.mean()),
+        "initial_mean_error_m": float(prior_err.mean()),
+        "final_cov_trace_m2": float(np.mean(np.trace(slam.landmark_covariances(), axis1=1, axis2=2))),
+        "final_info_cost": loop.information_cost(),
+    }
+
+
+def _intercept_metrics(loop: ClosedLoop, world: World, legs: list[dict[str, Any]]) -> dict[str, Any]:
+    return {
+        # trunk radius 0: the leg's minimum clearance is the closest approach to the true target
+        "cap_m": legs[0]["min_clearance_m"],
+        "trace_P_final_m2": float(np.trace(loop.slam.p_rel()[0])),
+    }
+
+
+def closed_loop(build: Callable[..., tuple[LoopConfig, World]], metrics: Metrics = _no_metrics) -> Simulate:
+    """The simulation of a SLAM mission: ``build`` its loop and world, fly it, add ``metrics``."""
+
+    def simulate(p: dict[str, Any], setting: str, rngs: dict[str, np.random.Generator], record: bool):
+        config, world = build(p, setting, rngs)
+        loop = ClosedLoop(config, world, rngs, record=record)
+        legs = loop.run()
+        fields = {"params": {**p, "weights": asdict(config.weights), "horizon": asdict(config.setting)}, "legs": legs}
+        return {**fields, **metrics(loop, world, legs)}, (loop.trace() if record else {})
+
+    return simulate
+
+
+def standoff(p: dict[str, Any], setting: str, rngs: dict[str, np.random.Generator], record: bool):
+    """The simulation of the cooperative standoff mission (no SLAM: ``arhc.standoff``)."""
+    metrics, trace = run_standoff(StandoffParams(**p), rngs["planner"], record=record)
+    return {"params": {**p, "horizon": asdict(STANDOFF_HORIZON)}, **metrics}, trace
+
+
 @dataclass(frozen=True)
 class Scenario:
+    """A named mission of Sec. V: its parameters, its settings and how to simulate one run."""
+
     name: str
-    world: str  # scenarios with the same world share forests seed by seed
-    build: Callable[..., Any] | None
+    world: str  # scenarios with the same world share forests seed by seed (paired comparison)
+    params: Spec
+    settings: tuple[str, ...]
+    simulate: Simulate
 
 
 SCENARIOS: dict[str, Scenario] = {
-    name: Scenario(name, world, build)
-    for name, world, build in (
-        ("nav-fixed", "forest", build_navigation),
-        ("nav-mahalanobis", "forest", build_navigation),
-        ("nav-info", "forest", build_navigation),
-        ("exploration", "exploration", build_exploration),
-        ("intercept", "intercept", build_intercept),
-        ("standoff", "standoff", None),
+    scenario.name: scenario
+    for scenario in (
+        Scenario("nav-fixed", "forest", PARAMS["nav-fixed"], NAV_SETTINGS, closed_loop(build_navigation)),
+        Scenario("nav-mahalanobis", "forest", PARAMS["nav-mahalanobis"], NAV_SETTINGS, closed_loop(build_navigation)),
+        Scenario("nav-info", "forest", PARAMS["nav-info"], NAV_SETTINGS, closed_loop(build_navigation)),
+        Scenario("exploration", "exploration", PARAMS["exploration"], NAV_SETTINGS,
+                 closed_loop(build_exploration, _exploration_metrics)),
+        Scenario("intercept", "intercept", PARAMS["intercept"], tuple(INTERCEPT_CASES),
+                 closed_loop(build_intercept, _intercept_metrics)),
+        Scenario("standoff", "standoff", PARAMS["standoff"], ("Adapt",), standoff),
     )
 }
 
@@ -236,40 +287,9 @@ def run_scenario(
     warm_up(p.get("backend", "slsqp"))  # keep one-off kernel loading out of the measured compute
     wall0 = time.perf_counter()
     rngs = seed_streams(SCENARIOS[scenario].world, int(seed))
-    result: dict[str, Any] = {"scenario": scenario, "setting": setting, "seed": int(seed), "params": p}
-    if scenario == "standoff":
-        metrics, trace = run_standoff(StandoffParams(**p), rngs["planner"], record=record)
-        result["params"] = {**p, "horizon": asdict(STANDOFF_HORIZON)}
-        result.update(metrics)
-    else:
-        config, world = SCENARIOS[scenario].build(p, setting, rngs)
-        result["params"] = {**p, "weights": asdict(config.weights), "horizon": asdict(config.setting)}
-        loop = ClosedLoop(config, world, rngs, record=record)
-        result["legs"] = loop.run()
-        result.update(_mission_metrics(scenario, loop, world, result["legs"]))
-        trace = loop.trace() if record else {}
+    fields, trace = SCENARIOS[scenario].simulate(p, setting, rngs, record)
+    result: dict[str, Any] = {"scenario": scenario, "setting": setting, "seed": int(seed), **fields}
     result["comp_s"] = float(sum(leg["comp_s"] for leg in result["legs"]))
     result["versions"] = {"arhc": __version__, "numpy": np.__version__}
     result["wall_s"] = time.perf_counter() - wall0
     return Run(result, trace if record else None)
-
-
-def _mission_metrics(scenario: str, loop: ClosedLoop, world: World, legs: list[dict[str, Any]]) -> dict[str, Any]:
-    if scenario == "exploration":
-        legs[0]["cost"] = legs[0]["info_cost"]  # no goal: the mission's cost is its information cost
-        slam = loop.slam
-        err = np.linalg.norm(slam.landmark_positions() - world.landmarks[slam.landmark_ids], axis=1)
-        prior_err = np.linalg.norm(world.prior_means - world.landmarks, axis=1)
-        return {
-            "final_mean_error_m": float(err.mean()),
-            "initial_mean_error_m": float(prior_err.mean()),
-            "final_cov_trace_m2": float(np.mean(np.trace(slam.landmark_covariances(), axis1=1, axis2=2))),
-            "final_info_cost": loop.information_cost(),
-        }
-    if scenario == "intercept":
-        return {
-            # trunk radius 0: the leg's minimum clearance is the closest approach to the true target
-            "cap_m": legs[0]["min_clearance_m"],
-            "trace_P_final_m2": float(np.trace(loop.slam.p_rel()[0])),
-        }
-    return {}

@@ -1,7 +1,7 @@
 """The result of one run (the JSON contract every loop fills and every consumer reads).
 
 A run result is a mapping with the keys of :data:`RUN_KEYS`; ``legs`` is a list of per-leg
-mappings with (at least) the keys of :data:`LEG_KEYS`.  Scenarios add their own scalar
+mappings (:class:`LegResult`, with at least the keys of :data:`LEG_KEYS`).  Scenarios add their own scalar
 metrics at the top level (e.g. ``cap_m``).  :func:`load_run` reads one result file and checks
 it, so a damaged file (truncated, edited, from an old version) is named with its fix instead
 of failing somewhere downstream; :func:`load_trace` does the same for a trace file.
@@ -12,6 +12,7 @@ from __future__ import annotations
 import json
 import zipfile
 from collections.abc import Iterable
+from dataclasses import MISSING, asdict, dataclass, fields
 from pathlib import Path
 from typing import Any
 
@@ -30,19 +31,58 @@ RUN_KEYS: dict[str, type | tuple[type, ...]] = {
     "versions": dict,
 }
 
-#: Keys of every leg and their JSON types (``None`` stands for a non-finite number).
+
+
+@dataclass
+class LegResult:
+    """The metrics of one leg (one phase of a mission), filled by the loop that flies it.
+
+    ``cost`` is the leg's final trajectory cost (Tables 2 and 4) or, without a goal, its
+    information cost; ``comp_s`` the planner CPU seconds (the compute effort), ``replans`` and
+    ``fallbacks`` (re-plans that kept the random-search start) count planner calls;
+    ``min_clearance_m`` is the closest true distance to a trunk surface (to the target in the
+    intercept, to the target's centre in the standoff).  The last two fields only exist where
+    the mission measures them (``None`` is left out of the result).
+    """
+
+    name: str
+    cost: float
+    comp_s: float
+    replans: int
+    fallbacks: int
+    reached: bool
+    collisions: int
+    min_clearance_m: float
+    sim_time_s: float
+    mean_horizon_s: float
+    info_cost: float | None = None  # the flown information cost (SLAM missions)
+    safety_violation_steps: int | None = None  # steps closer than r_safe to a true trunk (SLAM missions)
+
+    def as_dict(self) -> dict[str, Any]:
+        return {key: value for key, value in asdict(self).items() if value is not None}
+
+
+_JSON_TYPES = {"str": str, "float": (int, float, type(None)), "int": int, "bool": bool}  # by annotation
+#: Keys every leg has and their JSON types (``None`` stands for a non-finite number).
 LEG_KEYS: dict[str, type | tuple[type, ...]] = {
-    "name": str,
-    "cost": (int, float, type(None)),
-    "comp_s": (int, float),
-    "replans": int,
-    "fallbacks": int,
-    "reached": bool,
-    "collisions": int,
-    "min_clearance_m": (int, float, type(None)),
-    "sim_time_s": (int, float),
-    "mean_horizon_s": (int, float),
+    spec.name: _JSON_TYPES[spec.type] for spec in fields(LegResult) if spec.default is MISSING
 }
+
+
+#: Arrays of a trace file (``arhc run --trace``), per mission kind.  Per 20 Hz step: ``t``,
+#: ``true_pose`` (and the standoff's ``aircraft2_pose``, ``target_true``); per re-plan:
+#: ``replan_*``; per 2 Hz camera epoch: ``snap_t`` and the estimates at that time.
+SLAM_TRACE_KEYS = (
+    "t", "true_pose", "est_pose", "leg",
+    "replan_t", "replan_horizon_s", "replan_plan", "replan_new_landmark",
+    "snap_t", "lm_mean", "lm_cov", "info_cost", "mean_error", "cov_trace",
+    "trees",
+)  # fmt: skip
+STANDOFF_TRACE_KEYS = (
+    "t", "true_pose", "aircraft2_pose", "target_true",
+    "replan_t", "replan_horizon_s",
+    "snap_t", "info_cost", "horizon_s", "target_cov",
+)  # fmt: skip
 
 
 class DamagedResult(ValueError):

@@ -17,6 +17,8 @@ from numpy.typing import NDArray
 from . import dynamics, horizon
 from .costs import PlanningProblem, Weights, mahalanobis_shapes
 from .planner import PlanResult, plan
+from .receding import ReplanSchedule
+from .results import SLAM_TRACE_KEYS, LegResult
 from .sensors import Camera, Imu, ImuSimulator
 from .slam import BearingSlam, vehicle_prior_covariance
 from .world import Forest
@@ -102,7 +104,7 @@ class ClosedLoop:
         self.rate = horizon.UncertaintyRate()
         self.vision_every = max(1, int(round(1.0 / (config.camera.rate_hz * config.dt))))
         self.record = record
-        self.log: dict[str, list[Any]] = {k: [] for k in TRACE_KEYS}
+        self.log: dict[str, list[Any]] = {k: [] for k in SLAM_TRACE_KEYS if k != "trees"}
         self.t = 0.0
         self.step_index = 0
 
@@ -141,53 +143,40 @@ class ClosedLoop:
             goal_radius=leg.goal_radius or 0.0,
         )
 
-    def _replan(self, leg: Leg, new_landmark: bool, previous: PlanResult | None, elapsed: float) -> tuple[PlanResult, float]:
-        cfg = self.cfg
-        speed_hat = max(self.slam.speed, 1e-3)
-        speed_eff = horizon.effective_speed(speed_hat, self.rate.rate, cfg.setting.w3)
-        t_plan = horizon.planning_horizon(cfg.setting, cfg.camera.max_range, speed_hat, speed_eff, new_landmark)
-        stages = horizon.n_stages(t_plan, cfg.ts)
-        warm = None if previous is None else horizon.shift_plan(previous.turn_rates, elapsed, cfg.ts, stages)
-        result = plan(self._problem(leg, stages), backend=cfg.backend, warm_start=warm, rng=self.rng_planner)
+    def _replan(self, leg: Leg, schedule: ReplanSchedule, triggered: bool, previous: PlanResult | None) -> PlanResult:
+        stages = schedule.horizon(max(self.slam.speed, 1e-3), self.rate.rate, triggered)
+        warm = schedule.warm_start(None if previous is None else previous.turn_rates, stages)
+        result = plan(self._problem(leg, stages), backend=self.cfg.backend, warm_start=warm, rng=self.rng_planner)
+        schedule.replanned(self.t, stages, triggered, result.cpu_s, int(result.fallback))
         if self.record:
             self.log["replan_t"].append(self.t)
-            self.log["replan_horizon_s"].append(stages * cfg.ts)
+            self.log["replan_horizon_s"].append(stages * self.cfg.ts)
             self.log["replan_plan"].append(result.poses)
-            self.log["replan_new_landmark"].append(new_landmark)
-        return result, stages * cfg.ts
+            self.log["replan_new_landmark"].append(triggered)
+        return result
 
     # -- one leg ------------------------------------------------------------------------------
-    def fly_leg(self, leg_index: int) -> dict[str, Any]:
+    def fly_leg(self, leg_index: int) -> LegResult:
+        """Fly one leg until its goal region is reached (estimate) or its time is up."""
         cfg, leg = self.cfg, self.cfg.legs[leg_index]
         w_u0, w_nav0 = cfg.cost_weights
         goal_fixed = None if leg.goal is None else np.asarray(leg.goal, dtype=float)
-        n_steps = int(round(leg.time_limit_s / cfg.dt))
+        schedule = ReplanSchedule(cfg.setting, cfg.camera.max_range, cfg.ts, cfg.dt, cfg.control_fraction)
         current: PlanResult | None = None
-        plan_age = 0.0
-        steps_left = 0
-        need_new_landmark_plan = False
-        comp = cost = info_cost = 0.0
-        replans = fallbacks = collisions = violations = 0
-        horizons: list[float] = []
+        new_landmark = False
+        cost = info_cost = 0.0
+        collisions = violations = 0
         min_clear = float("inf")
         in_collision = False
         reached = False
         start_t = self.t
-        for _ in range(n_steps):
-            if current is None or steps_left <= 0 or need_new_landmark_plan:
-                current, t_plan = self._replan(leg, need_new_landmark_plan, current, plan_age)
-                comp += current.cpu_s
-                replans += 1
-                fallbacks += int(current.fallback)
-                horizons.append(t_plan)
-                plan_age = 0.0
-                steps_left = horizon.control_steps(t_plan, cfg.dt, cfg.control_fraction)
-                need_new_landmark_plan = False
-            stage = min(int(plan_age / cfg.ts + 1e-9), len(current.turn_rates) - 1)
-            u2 = float(current.turn_rates[stage])
+        for _ in range(int(round(leg.time_limit_s / cfg.dt))):
+            if current is None or schedule.due(new_landmark):
+                current = self._replan(leg, schedule, new_landmark, current)
+                new_landmark = False
+            u2 = float(current.turn_rates[schedule.stage(len(current.turn_rates))])
             self._advance(u2)
-            plan_age += cfg.dt
-            steps_left -= 1
+            schedule.advance()
 
             position = self.true_pose[:2]
             cost_goal = goal_fixed if goal_fixed is not None else self._goal(leg)
@@ -200,31 +189,28 @@ class ClosedLoop:
             in_collision = clear < 0
 
             if self.step_index % self.vision_every == 0:
-                new_ids = self._vision()
+                new_landmark = len(self._vision()) > 0
                 info_cost += self.information_cost()
-                need_new_landmark_plan = len(new_ids) > 0
             if leg.goal_radius is not None:
                 goal = self._goal(leg) if goal_fixed is None else goal_fixed
                 if np.linalg.norm(self.slam.pose[:2] - goal) <= leg.goal_radius:
                     reached = True
                     if leg.stop_at_goal:
                         break
-        if leg.goal_radius is None:
-            reached = True  # a fixed-duration leg always completes
-        return {
-            "name": leg.name,
-            "cost": cost,
-            "info_cost": info_cost,
-            "comp_s": comp,
-            "replans": replans,
-            "fallbacks": fallbacks,
-            "reached": reached,
-            "collisions": collisions,
-            "safety_violation_steps": violations,
-            "min_clearance_m": min_clear,
-            "sim_time_s": self.t - start_t,
-            "mean_horizon_s": float(np.mean(horizons)) if horizons else 0.0,
-        }
+        return LegResult(
+            name=leg.name,
+            cost=cost,
+            comp_s=schedule.comp_s,
+            replans=schedule.replans,
+            fallbacks=schedule.fallbacks,
+            reached=reached or leg.goal_radius is None,  # a fixed-duration leg always completes
+            collisions=collisions,
+            min_clearance_m=min_clear,
+            sim_time_s=self.t - start_t,
+            mean_horizon_s=schedule.mean_horizon_s,
+            info_cost=info_cost,
+            safety_violation_steps=violations,
+        )
 
     # -- truth, sensors, estimator -----------------------------------------------------------------
     def _advance(self, u2: float) -> None:
@@ -285,7 +271,7 @@ class ClosedLoop:
         legs = []
         for i in range(len(self.cfg.legs)):
             first_step = len(self.log["t"])
-            legs.append(self.fly_leg(i))
+            legs.append(self.fly_leg(i).as_dict())
             self.log["leg"].extend([i] * (len(self.log["t"]) - first_step))
         return legs
 
@@ -304,9 +290,3 @@ class ClosedLoop:
         out["trees"] = self.world.landmarks
         return out
 
-
-TRACE_KEYS = (
-    "t", "true_pose", "est_pose", "leg",
-    "replan_t", "replan_horizon_s", "replan_plan", "replan_new_landmark",
-    "snap_t", "lm_mean", "lm_cov", "info_cost", "mean_error", "cov_trace",
-)

@@ -31,6 +31,8 @@ from numpy.typing import NDArray
 from scipy.optimize import minimize
 
 from . import dynamics, horizon
+from .receding import ReplanSchedule
+from .results import STANDOFF_TRACE_KEYS, LegResult
 from .parameters import FRACTION, NON_NEGATIVE, POINT, POSITIVE, Choice, Param, Real, Rule, Vector, check_value
 from .sensors import Camera
 
@@ -117,6 +119,12 @@ def propagated_trace(info: NDArray[np.float64], ts: float, n: int) -> NDArray[np
     return pos + vel + (m**2) * pos - 2.0 * m * cross
 
 
+def inverse_square_ranges(paths: NDArray[np.float64], target_path: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``1/r^2`` from each planned pose to the target at stages ``1..N`` (the bearing terms of eq. 24)."""
+    d = paths[..., 1:, :2] - target_path[1:]
+    return 1.0 / np.maximum(np.sum(d**2, axis=-1), 1e-6)
+
+
 class StandoffPlanner:
     """Random-search initial guess + SLSQP on one aircraft's turn rates (eqs. 41-42)."""
 
@@ -124,15 +132,11 @@ class StandoffPlanner:
         self.p = params
         self.camera = camera
 
-    def _inv_r2(self, paths: NDArray[np.float64], target_path: NDArray[np.float64]) -> NDArray[np.float64]:
-        d = paths[..., 1:, :2] - target_path[1:]
-        return 1.0 / np.maximum(np.sum(d**2, axis=-1), 1e-6)
-
     def objective(self, u: NDArray[np.float64], pose: NDArray[np.float64], base: NDArray[np.float64],
                   other: NDArray[np.float64], target_path: NDArray[np.float64]) -> NDArray[np.float64]:
         """Information cost ``W_info sum_n 1/trace(I_n)`` (eq. 9 with one target) for ``u`` of shape (..., N)."""
         paths = dynamics.rollout(pose, u, self.p.speed, self.p.ts)
-        own = self._inv_r2(paths, target_path)[..., None, :]
+        own = inverse_square_ranges(paths, target_path)[..., None, :]
         both = np.concatenate([own, np.broadcast_to(other, own.shape[:-2] + other.shape)], axis=-2)
         w = self.p.w_info0 * self.p.ts / (u.shape[-1] * self.p.ts)  # eq. 37 scaling
         return w * np.sum(1.0 / predicted_trace(base, both, self.p.ts, self.camera.sigma), axis=-1)
@@ -198,54 +202,40 @@ def run_standoff(params: StandoffParams, rng: np.random.Generator, record: bool 
     poses = [np.array(p.aircraft1_start, dtype=float), np.array(p.aircraft2_start, dtype=float)]
     plans: list[NDArray[np.float64] | None] = [None] * len(poses)
     rate = horizon.UncertaintyRate()
+    # T_c from the unrounded T_plan (the SLAM missions use the plan's length; docs/design.md)
+    schedule = ReplanSchedule(STANDOFF_HORIZON, p.camera_range, p.ts, p.dt, p.control_fraction,
+                              magnitude=p.uncertainty_rate == "magnitude", control_from_plan=False)
     vision_every = int(round(1.0 / (camera.rate_hz * p.dt)))
-    n_steps = int(round(p.duration_s / p.dt))
-    t = plan_age = comp = 0.0
-    steps_left = replans = fallbacks = 0
+    t = 0.0
     in_view_epochs = epochs = 0
     info_costs: list[float] = []
-    log: dict[str, list[Any]] = {k: [] for k in ("t", "true_pose", "aircraft2_pose", "target_true", "snap_t",
-                                                "info_cost", "horizon_s", "replan_t", "replan_horizon_s", "target_cov")}
-    t_plan = STANDOFF_HORIZON.w1 * p.camera_range / p.speed
-    min_standoff = np.inf
-    horizons: list[float] = []
+    log: dict[str, list[Any]] = {k: [] for k in STANDOFF_TRACE_KEYS if not k.startswith("replan_")}
     was_seen = [False] * len(poses)
     newly_seen = True  # the target is new to both aircraft at the start
     distances = []
-    for step in range(n_steps):
-        if steps_left <= 0 or newly_seen:
-            speed_eff = horizon.effective_speed(p.speed, rate.rate, STANDOFF_HORIZON.w3,
-                                                magnitude=p.uncertainty_rate == "magnitude")
-            t_plan = horizon.planning_horizon(STANDOFF_HORIZON, p.camera_range, p.speed, speed_eff, newly_seen)
-            newly_seen = False
-            n = horizon.n_stages(t_plan, p.ts)
+    for step in range(int(round(p.duration_s / p.dt))):
+        if schedule.due(newly_seen):
+            n = schedule.horizon(p.speed, rate.rate, newly_seen)
             cpu0 = time.process_time()
             other = None
+            failed = 0
             for a in range(len(poses)):
-                warm = None if plans[a] is None else horizon.shift_plan(plans[a], plan_age, p.ts, n)
-                plans[a], failed = planner.plan(poses[a], info, other, target[:2], target[2:], n, warm, rng)
-                fallbacks += int(failed)
+                warm = schedule.warm_start(plans[a], n)
+                plans[a], fallback = planner.plan(poses[a], info, other, target[:2], target[2:], n, warm, rng)
+                failed += int(fallback)
                 path = dynamics.rollout(poses[a], plans[a], p.speed, p.ts)
-                contribution = planner._inv_r2(path, target[:2] + np.arange(n + 1)[:, None] * p.ts * target[2:])
+                contribution = inverse_square_ranges(path, target[:2] + np.arange(n + 1)[:, None] * p.ts * target[2:])
                 other = contribution[None] if other is None else np.vstack([other, contribution])
-            comp += time.process_time() - cpu0
-            replans += 1
-            plan_age = 0.0
-            steps_left = horizon.control_steps(t_plan, p.dt, p.control_fraction)
-            horizons.append(n * p.ts)
-            log["replan_t"].append(t)
-            log["replan_horizon_s"].append(n * p.ts)
-        stage = int(plan_age / p.ts + 1e-9)
+            schedule.replanned(t, n, newly_seen, time.process_time() - cpu0, failed)
+            newly_seen = False
         for a in range(len(poses)):
-            u2 = float(plans[a][min(stage, len(plans[a]) - 1)])
+            u2 = float(plans[a][schedule.stage(len(plans[a]))])
             poses[a] = dynamics.step(poses[a], u2, p.speed, p.dt)
         target[:2] += p.dt * target[2:]
         t += p.dt
-        plan_age += p.dt
-        steps_left -= 1
+        schedule.advance()
         d = [float(np.linalg.norm(pose[:2] - target[:2])) for pose in poses]
         distances.append(d)
-        min_standoff = min(min_standoff, *d)
         if (step + 1) % vision_every == 0:
             info = phi_inv.T @ info @ phi_inv  # eq. 23, Q = 0
             seen = [bool(camera.visible(pose, target[None, :2])[0]) for pose in poses]
@@ -264,7 +254,7 @@ def run_standoff(params: StandoffParams, rng: np.random.Generator, record: bool 
             if record:
                 log["snap_t"].append(t)
                 log["info_cost"].append(info_costs[-1])
-                log["horizon_s"].append(t_plan)
+                log["horizon_s"].append(schedule.t_plan)
                 log["target_cov"].append(cov[:2, :2])
         if record:
             log["t"].append(t)
@@ -272,20 +262,20 @@ def run_standoff(params: StandoffParams, rng: np.random.Generator, record: bool 
             log["aircraft2_pose"].append(poses[1].copy())
             log["target_true"].append(target[:2].copy())
     distances = np.array(distances)
-    leg = {
-        "name": "standoff", "cost": float(np.sum(info_costs)), "comp_s": comp, "replans": replans,
-        "fallbacks": fallbacks, "reached": True, "collisions": 0, "min_clearance_m": float(min_standoff),
-        "sim_time_s": t, "mean_horizon_s": float(np.mean(horizons)),
-    }
+    min_standoff = float(distances.min())
+    leg = LegResult(
+        name="standoff", cost=float(np.sum(info_costs)), comp_s=schedule.comp_s, replans=schedule.replans,
+        fallbacks=schedule.fallbacks, reached=True, collisions=0, min_clearance_m=min_standoff, sim_time_s=t,
+        mean_horizon_s=schedule.mean_horizon_s,
+    )
     metrics = {
-        "legs": [leg],
+        "legs": [leg.as_dict()],
         "in_view_fraction": in_view_epochs / max(epochs, 1),
-        "min_standoff_m": float(min_standoff),
+        "min_standoff_m": min_standoff,
         "mean_standoff_m": float(distances.mean()),
         "final_info_cost": info_costs[-1],
         "final_position_trace_m2": float(np.trace(np.linalg.inv(info)[:2, :2])),
     }
     trace = {k: np.asarray(v) for k, v in log.items()}
+    trace.update(replan_t=np.asarray(schedule.replan_times), replan_horizon_s=np.asarray(schedule.horizons))
     return metrics, trace
-
-

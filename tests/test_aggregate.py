@@ -17,6 +17,9 @@ from arhc.aggregate import Bootstrap
 
 SETTINGS = ("Short", "Long", "Adapt0", "Adapt1", "Adapt2", "Adapt3")
 WEIGHTS = {"w_u0": 0.5, "w_nav0": 0.0037, "w_goal": 0.0037, "w_safe": 1e10, "w_info0": 0.0}
+#: Effective parameters per setting, as ``params.json`` records them (horizon presets only).
+W3 = {"Short": 0.0, "Long": 0.0, "Adapt0": 0.0, "Adapt1": -0.1, "Adapt2": -1.0, "Adapt3": -10.0}
+PARAMS = {s: {"weights": WEIGHTS, "horizon": {"w1": 0.3, "w2": 1.0, "w3": W3[s]}} for s in SETTINGS}
 
 
 def nav_result(setting: str, seed: int, cost_there: float, cost_back: float, comp_there: float, comp_back: float) -> dict:
@@ -91,7 +94,7 @@ def test_bootstrap_drops_nan_rows() -> None:
 def test_table2_means_ratios_and_paper_values(nav_frame: pd.DataFrame) -> None:
     paper = {s: {"w1": 0.3, "w2": 1.0, "w3": 0.0, "cost_there": 1.0, "comp_there": 10.0 * (i + 1), "cost_back": 1.0, "comp_back": 5.0}
              for i, s in enumerate(SETTINGS)}
-    cells = aggregate.table2(nav_frame, paper, Bootstrap(resamples=300)).set_index(["row", "column"])
+    cells = aggregate.table2(nav_frame, PARAMS, paper, Bootstrap(resamples=300)).set_index(["row", "column"])
     # cost_there of setting i is 1000 (i + 1) + mean(seed) = 1000 (i + 1) + 2
     assert cells.loc[("Adapt1", "cost_there"), "value"] == pytest.approx(4002.0)
     assert cells.loc[("Adapt1", "cost_there"), "median"] == pytest.approx(4002.0)
@@ -109,7 +112,7 @@ def test_table2_means_ratios_and_paper_values(nav_frame: pd.DataFrame) -> None:
 def test_table2_rejects_a_setting_the_paper_lacks(nav_frame: pd.DataFrame) -> None:
     paper = {s: {} for s in SETTINGS if s != "Adapt3"}
     with pytest.raises(ValueError, match="Adapt3"):
-        aggregate.table2(nav_frame, paper, Bootstrap(resamples=100))
+        aggregate.table2(nav_frame, PARAMS, paper, Bootstrap(resamples=100))
 
 
 def test_table4_pairs_scenarios(nav_frame: pd.DataFrame) -> None:
@@ -129,7 +132,8 @@ def test_table6_from_run_level_metrics() -> None:
         for seed in range(3)
     ]
     paper = {c: {"W_info0": 2e-5, "W_nav0": 0.0, "cap_m": 1.0, "trace_P_final_m2": 1.0} for c in ("Case1", "Case2", "Case3", "Case4")}
-    cells = aggregate.table6(aggregate.legs_frame(results), paper, Bootstrap(resamples=100)).set_index(["row", "column"])
+    params = {c: {"weights": {"w_info0": 2e-5, "w_nav0": w_nav0}} for c, w_nav0 in zip(paper, (0.0, 3.7e-7, 3.7e-5, 3.7e-3))}
+    cells = aggregate.table6(aggregate.legs_frame(results), params, paper, Bootstrap(resamples=100)).set_index(["row", "column"])
     assert cells.loc[("Case3", "cap_m"), "value"] == pytest.approx(3.0)  # 2 + mean(0, 1, 2)
     assert cells.loc[("Case2", "trace_P_final_m2"), "std"] == 0.0
     assert cells.loc[("Case4", "W_nav0"), "value"] == pytest.approx(3.7e-3)
@@ -149,7 +153,7 @@ def test_summary_and_markdown(nav_frame: pd.DataFrame) -> None:
     assert row["n"] == 5 and row["mean"] == 1002.0 and row["min"] == 1000.0 and row["max"] == 1004.0
     text = aggregate.summary_markdown(summary)
     assert text.count("\n") == 2 + len(SETTINGS) * 2
-    cells = aggregate.table2(nav_frame, {s: {"w1": 0, "w2": 0, "w3": 0, "cost_there": 1, "comp_there": 1, "cost_back": 1, "comp_back": 1} for s in SETTINGS}, Bootstrap(resamples=100))
+    cells = aggregate.table2(nav_frame, PARAMS, {s: {"w1": 0, "w2": 0, "w3": 0, "cost_there": 1, "comp_there": 1, "cost_back": 1, "comp_back": 1} for s in SETTINGS}, Bootstrap(resamples=100))
     md = aggregate.cells_markdown(cells)
     assert md.splitlines()[0].startswith("| | w1 | w2 | w3 | cost_there")
     assert "4,002 [" in md and "· paper 1" in md
@@ -158,7 +162,7 @@ def test_summary_and_markdown(nav_frame: pd.DataFrame) -> None:
 
 def test_write_table_is_atomic_and_complete(tmp_path, nav_frame: pd.DataFrame) -> None:
     paper = {s: {"w1": 0, "w2": 0, "w3": 0, "cost_there": 1, "comp_there": 1, "cost_back": 1, "comp_back": 1} for s in SETTINGS}
-    cells = aggregate.table2(nav_frame, paper, Bootstrap(resamples=100))
+    cells = aggregate.table2(nav_frame, PARAMS, paper, Bootstrap(resamples=100))
     aggregate.write_table(cells, tmp_path / "t.csv", tmp_path / "t.md")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["t.csv", "t.md"]  # no temporary left behind
     back = pd.read_csv(tmp_path / "t.csv")

@@ -1,0 +1,92 @@
+"""The receding-horizon re-plan schedule (paper Sec. II and IV), written once for every mission.
+
+A plan of ``N`` stages of ``ts`` seconds is made with the planning horizon of eq. 34; its first
+``T_c = f T_plan`` seconds are executed at the simulation rate ``dt``, then the planner runs
+again.  A trigger (a new landmark, the target coming into view: Sec. IV) re-plans at once with
+the short horizon.  The next plan is warm-started with the unexecuted tail of the previous one.
+The SLAM missions (``simulation``) and the standoff mission (``standoff``) both fly by one
+:class:`ReplanSchedule`; it also keeps the horizon log and the planner counts of a leg.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import NDArray
+
+from . import horizon
+
+
+@dataclass
+class ReplanSchedule:
+    """When to re-plan, with which horizon, and which stage of the current plan to fly.
+
+    Parameters
+    ----------
+    setting : the ``w1, w2, w3`` of eqs. 34-35.
+    r_sense : sensing range ``r_sense`` of eq. 34 [m].
+    ts, dt : planner stage length and simulation step [s].
+    control_fraction : ``f`` of ``T_c = f T_plan``.
+    magnitude : the uncertainty rate enters eq. 35 by its magnitude (``horizon.effective_speed``).
+    control_from_plan : ``T_c`` is ``f`` times the length of the plan made (``N ts``, the SLAM
+        missions) rather than ``f`` times the unrounded ``T_plan`` of eq. 34 (the standoff
+        mission); the two differ by the rounding of ``T_plan`` to whole stages.
+    """
+
+    setting: horizon.HorizonSetting
+    r_sense: float
+    ts: float
+    dt: float
+    control_fraction: float = 0.2
+    magnitude: bool = False
+    control_from_plan: bool = True
+    plan_age: float = 0.0
+    steps_left: int = 0
+    t_plan: float = 0.0
+    replans: int = 0
+    fallbacks: int = 0
+    comp_s: float = 0.0
+    replan_times: list[float] = field(default_factory=list)
+    horizons: list[float] = field(default_factory=list)
+    triggers: list[bool] = field(default_factory=list)
+
+    def due(self, triggered: bool) -> bool:
+        """A re-plan is due at the end of the control horizon or on a trigger."""
+        return self.steps_left <= 0 or triggered
+
+    def horizon(self, speed_hat: float, uncertainty_rate: float, triggered: bool) -> int:
+        """Stages ``N`` of the next plan (eqs. 34-35); remembers ``T_plan``."""
+        speed_eff = horizon.effective_speed(speed_hat, uncertainty_rate, self.setting.w3, magnitude=self.magnitude)
+        self.t_plan = horizon.planning_horizon(self.setting, self.r_sense, speed_hat, speed_eff, triggered)
+        return horizon.n_stages(self.t_plan, self.ts)
+
+    def warm_start(self, previous: NDArray[np.float64] | None, stages: int) -> NDArray[np.float64] | None:
+        """The unexecuted tail of the previous plan, ``stages`` long (``None`` without one)."""
+        return None if previous is None else horizon.shift_plan(previous, self.plan_age, self.ts, stages)
+
+    def replanned(self, t: float, stages: int, triggered: bool, cpu_s: float, fallbacks: int) -> None:
+        """Record a new plan of ``stages`` made at time ``t`` and start its control horizon."""
+        length = stages * self.ts
+        self.steps_left = horizon.control_steps(length if self.control_from_plan else self.t_plan, self.dt,
+                                                self.control_fraction)
+        self.plan_age = 0.0
+        self.replans += 1
+        self.fallbacks += fallbacks
+        self.comp_s += cpu_s
+        self.replan_times.append(t)
+        self.horizons.append(length)
+        self.triggers.append(triggered)
+
+    def stage(self, n_stages: int) -> int:
+        """Index of the stage of an ``n_stages`` plan that applies now."""
+        return min(int(self.plan_age / self.ts + 1e-9), n_stages - 1)
+
+    def advance(self) -> None:
+        """One simulation step of the current plan has been flown."""
+        self.plan_age += self.dt
+        self.steps_left -= 1
+
+    @property
+    def mean_horizon_s(self) -> float:
+        return float(np.mean(self.horizons)) if self.horizons else 0.0
