@@ -439,7 +439,8 @@ def _terms(
             r_sq = dx * dx + dy * dy
             gain[k] = 0.0
             # In view: 0 < r <= range and off-boresight angle <= half_fov, tested through its
-            # cosine (no atan2); a target at zero range has no bearing.
+            # cosine (no atan2); a target at zero range has no bearing.  A compiled copy of
+            # information._view_mask, for speed (tests/test_costs.py checks they agree).
             if 0.0 < r_sq <= max_range_sq:
                 if half_fov >= np.pi or dx * cos_heading[k] + dy * sin_heading[k] >= np.sqrt(r_sq) * cos_half_fov:
                     gain[k] = 1.0 / (r_sq * sigma_sq)

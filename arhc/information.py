@@ -175,7 +175,9 @@ def _view_mask(
 
     The field-of-view test compares the cosine of the off-boresight angle with
     ``cos(half_fov)`` via a dot product (no ``atan2``); it is exact for any half angle up to pi.
-    A target at zero range has no bearing and counts as not seen.
+    A target at zero range has no bearing and counts as not seen.  This is the camera model
+    of ``sensors.Camera.visible`` (the simulated truth) on arrays of candidate paths; the
+    planner's compiled kernel (``costs``) repeats it for speed.
     """
     mask = (r2 > 0.0) & (r2 <= max_range * max_range)
     if half_fov is not None and half_fov < np.pi:

@@ -1,6 +1,6 @@
 """The paper's missions as named scenarios (Sec. V): presets, parameters and one-run entry point.
 
-``run_scenario(scenario, setting, seed)`` builds the world and the closed loop of one run and
+``run_scenario(scenario, setting, seed)`` builds the ground truth and the closed loop of one run and
 returns the result object of the JSON contract (see README).  Parameters the paper does not
 state have documented defaults in ``PARAMS`` (with the rule each value must satisfy) and can be overridden (config/config.yaml).
 """
@@ -20,7 +20,7 @@ from .costs import Weights
 from .parameters import ANY_REAL, NON_NEGATIVE, POINT, POSITIVE, Choice, Count, Interval, Param, Spec
 from .planner import BACKENDS, warm_up
 from .sensors import Camera
-from .simulation import ClosedLoop, Leg, LoopConfig, World
+from .simulation import ClosedLoop, Leg, LoopConfig, GroundTruth
 from .standoff import STANDOFF_HORIZON, STANDOFF_PARAMS, StandoffParams, run_standoff
 from .world import make_forest, seed_streams
 
@@ -113,7 +113,7 @@ def resolve_params(scenario: str, params: dict[str, Any] | None) -> dict[str, An
 
 
 # -- builders ------------------------------------------------------------------------------
-def _forest_world(p: dict[str, Any], rng: np.random.Generator, keep_clear: list[list[float]]) -> World:
+def _forest_truth(p: dict[str, Any], rng: np.random.Generator, keep_clear: list[list[float]]) -> GroundTruth:
     forest = make_forest(
         rng,
         n_trees=int(p["n_trees"]),
@@ -124,7 +124,7 @@ def _forest_world(p: dict[str, Any], rng: np.random.Generator, keep_clear: list[
         min_spacing=p["min_tree_spacing_m"],
         trunk_radius=p["trunk_radius_m"],
     )
-    return World(forest.positions, forest.trunk_radius)
+    return GroundTruth(forest.positions, forest.trunk_radius)
 
 
 def _loop(p: dict[str, Any], setting: horizon.HorizonSetting, legs: tuple[Leg, ...], **kw: Any) -> LoopConfig:
@@ -142,35 +142,35 @@ def _loop(p: dict[str, Any], setting: horizon.HorizonSetting, legs: tuple[Leg, .
     )
 
 
-def build_navigation(p: dict[str, Any], setting: str, rngs: dict[str, np.random.Generator]) -> tuple[LoopConfig, World]:
+def build_navigation(p: dict[str, Any], setting: str, rngs: dict[str, np.random.Generator]) -> tuple[LoopConfig, GroundTruth]:
     """Forest there-and-back (Sec. V.A): outbound to the goal region, then back to the start."""
     start, goal = p["start_m"], p["goal_m"]
-    world = _forest_world(p, rngs["forest"], [start, goal])
+    truth = _forest_truth(p, rngs["forest"], [start, goal])
     legs = (
         Leg("there", tuple(goal), p["leg_time_limit_s"], p["goal_radius_m"]),
         Leg("back", tuple(start), p["leg_time_limit_s"], p["goal_radius_m"]),
     )
-    return _loop(p, horizon.TABLE2[setting], legs, safety=p["safety"], r_safe=p["r_safe_m"], n_sigma=p["n_sigma"]), world
+    return _loop(p, horizon.TABLE2[setting], legs, safety=p["safety"], r_safe=p["r_safe_m"], n_sigma=p["n_sigma"]), truth
 
 
-def build_exploration(p: dict[str, Any], setting: str, rngs: dict[str, np.random.Generator]) -> tuple[LoopConfig, World]:
+def build_exploration(p: dict[str, Any], setting: str, rngs: dict[str, np.random.Generator]) -> tuple[LoopConfig, GroundTruth]:
     """Exploration (Sec. V.B): prior map offset by N(0, P0), safety + information costs only."""
-    world = _forest_world(p, rngs["forest"], [p["start_m"]])
+    truth = _forest_truth(p, rngs["forest"], [p["start_m"]])
     s2 = p["prior_sigma2_m2"]
-    n = len(world.landmarks)
-    world.prior_means = world.landmarks + rngs["prior"].normal(0.0, math.sqrt(s2), size=(n, 2))
-    world.prior_covs = np.broadcast_to(s2 * np.eye(2), (n, 2, 2)).copy()
+    n = len(truth.landmarks)
+    truth.prior_means = truth.landmarks + rngs["prior"].normal(0.0, math.sqrt(s2), size=(n, 2))
+    truth.prior_covs = np.broadcast_to(s2 * np.eye(2), (n, 2, 2)).copy()
     legs = (Leg("explore", None, p["duration_s"]),)
-    return _loop(p, horizon.TABLE2[setting], legs, safety=p["safety"], r_safe=p["r_safe_m"], n_sigma=p["n_sigma"]), world
+    return _loop(p, horizon.TABLE2[setting], legs, safety=p["safety"], r_safe=p["r_safe_m"], n_sigma=p["n_sigma"]), truth
 
 
-def build_intercept(p: dict[str, Any], setting: str, rngs: dict[str, np.random.Generator]) -> tuple[LoopConfig, World]:
+def build_intercept(p: dict[str, Any], setting: str, rngs: dict[str, np.random.Generator]) -> tuple[LoopConfig, GroundTruth]:
     """Target intercept (Sec. V.C): goal = current target estimate, no safety cost on it."""
     w_info0, w_nav0 = INTERCEPT_CASES[setting]
     s2 = p["target_prior_sigma2_m2"]
     target = np.asarray(p["target_m"], dtype=float)
     prior = target + rngs["prior"].normal(0.0, math.sqrt(s2), size=2)  # estimate offset ~ N(0, P0)
-    world = World(target[None, :], trunk_radius=0.0, prior_means=prior[None, :], prior_covs=s2 * np.eye(2)[None])
+    truth = GroundTruth(target[None, :], trunk_radius=0.0, prior_means=prior[None, :], prior_covs=s2 * np.eye(2)[None])
     # Table 6 lists only W_info0 and W_nav0: no control cost (as in Table 5), no safety on the target
     q = {**p, "weights": {"w_u0": 0.0, "w_nav0": w_nav0, "w_goal": w_nav0, "w_safe": 0.0, "w_info0": w_info0}}
     # the target region is the planner's terminal set (as the navigation goal region): without
@@ -178,23 +178,23 @@ def build_intercept(p: dict[str, Any], setting: str, rngs: dict[str, np.random.G
     # flying through it; the run still lasts duration_s (CAP over the whole run)
     legs = (Leg("intercept", None, p["duration_s"], p["goal_radius_m"], goal_landmark=0, stop_at_goal=False),)
     camera = Camera(max_range=p["camera_range_m"])
-    return _loop(q, INTERCEPT_HORIZON, legs, camera=camera), world
+    return _loop(q, INTERCEPT_HORIZON, legs, camera=camera), truth
 
 
 # -- simulations: a scenario's parameters and setting -> its result fields and trace ---------
 Simulate = Callable[[dict[str, Any], str, dict[str, np.random.Generator], bool], tuple[dict[str, Any], dict[str, Any]]]
-Metrics = Callable[[ClosedLoop, World, list[dict[str, Any]]], dict[str, Any]]
+Metrics = Callable[[ClosedLoop, GroundTruth, list[dict[str, Any]]], dict[str, Any]]
 
 
-def _no_metrics(loop: ClosedLoop, world: World, legs: list[dict[str, Any]]) -> dict[str, Any]:
+def _no_metrics(loop: ClosedLoop, truth: GroundTruth, legs: list[dict[str, Any]]) -> dict[str, Any]:
     return {}
 
 
-def _exploration_metrics(loop: ClosedLoop, world: World, legs: list[dict[str, Any]]) -> dict[str, Any]:
+def _exploration_metrics(loop: ClosedLoop, truth: GroundTruth, legs: list[dict[str, Any]]) -> dict[str, Any]:
     legs[0]["cost"] = legs[0]["info_cost"]  # no goal: the mission's cost is its information cost
     slam = loop.slam
-    err = np.linalg.norm(slam.landmark_positions() - world.landmarks[slam.landmark_ids], axis=1)
-    prior_err = np.linalg.norm(world.prior_means - world.landmarks, axis=1)
+    err = np.linalg.norm(slam.landmark_positions() - truth.landmarks[slam.landmark_ids], axis=1)
+    prior_err = np.linalg.norm(truth.prior_means - truth.landmarks, axis=1)
     return {
         "final_mean_error_m": float(err.mean()),
         "initial_mean_error_m": float(prior_err.mean()),
@@ -203,7 +203,7 @@ def _exploration_metrics(loop: ClosedLoop, world: World, legs: list[dict[str, An
     }
 
 
-def _intercept_metrics(loop: ClosedLoop, world: World, legs: list[dict[str, Any]]) -> dict[str, Any]:
+def _intercept_metrics(loop: ClosedLoop, truth: GroundTruth, legs: list[dict[str, Any]]) -> dict[str, Any]:
     return {
         # trunk radius 0: the leg's minimum clearance is the closest approach to the true target
         "cap_m": legs[0]["min_clearance_m"],
@@ -211,15 +211,15 @@ def _intercept_metrics(loop: ClosedLoop, world: World, legs: list[dict[str, Any]
     }
 
 
-def closed_loop(build: Callable[..., tuple[LoopConfig, World]], metrics: Metrics = _no_metrics) -> Simulate:
-    """The simulation of a SLAM mission: ``build`` its loop and world, fly it, add ``metrics``."""
+def closed_loop(build: Callable[..., tuple[LoopConfig, GroundTruth]], metrics: Metrics = _no_metrics) -> Simulate:
+    """The simulation of a SLAM mission: ``build`` its loop and truth, fly it, add ``metrics``."""
 
     def simulate(p: dict[str, Any], setting: str, rngs: dict[str, np.random.Generator], record: bool):
-        config, world = build(p, setting, rngs)
-        loop = ClosedLoop(config, world, rngs, record=record)
+        config, truth = build(p, setting, rngs)
+        loop = ClosedLoop(config, truth, rngs, record=record)
         legs = loop.run()
         fields = {"params": {**p, "weights": asdict(config.weights), "horizon": asdict(config.setting)}, "legs": legs}
-        return {**fields, **metrics(loop, world, legs)}, (loop.trace() if record else {})
+        return {**fields, **metrics(loop, truth, legs)}, (loop.trace() if record else {})
 
     return simulate
 
@@ -235,7 +235,7 @@ class Scenario:
     """A named mission of Sec. V: its parameters, its settings and how to simulate one run."""
 
     name: str
-    world: str  # scenarios with the same world share forests seed by seed (paired comparison)
+    family: str  # scenarios of one family share forests and noise seed by seed (paired comparison)
     params: Spec
     settings: tuple[str, ...]
     simulate: Simulate
@@ -286,7 +286,7 @@ def run_scenario(
     threadpool_limits(1)  # multi-threaded BLAS sums in another order: other bits, other runs
     warm_up(p.get("backend", "slsqp"))  # keep one-off kernel loading out of the measured compute
     wall0 = time.perf_counter()
-    rngs = seed_streams(SCENARIOS[scenario].world, int(seed))
+    rngs = seed_streams(SCENARIOS[scenario].family, int(seed))
     fields, trace = SCENARIOS[scenario].simulate(p, setting, rngs, record)
     result: dict[str, Any] = {"scenario": scenario, "setting": setting, "seed": int(seed), **fields}
     result["comp_s"] = float(sum(leg["comp_s"] for leg in result["legs"]))

@@ -15,11 +15,10 @@ minimise the same ``J`` (:mod:`arhc.costs`) and report it at the returned plan.
   barrier as linearised constraints with a heavily penalised nonnegative slack (l1), box
   bounds and a trust region accepted or rejected on the true ``J``, with a second-order
   correction back onto the curved barriers.  The convex problem is built once per
-  ``(n_stages, constraint rows)`` with cvxpy Parameters (DPP) and cached.  Reading of the
-  brief: the Gauss-Newton model ("exact quadratic in the linearised positions") was tried
-  first and crawled (20-30 subproblems), because with the goal ~1e2 m away the curvature of
-  eq. 2's heading rotation times ``p - g`` dominates ``J_nav``'s Hessian, and a step along a
-  curved active barrier needs the constraint curvature.
+  ``(n_stages, constraint rows)`` with cvxpy Parameters (DPP) and cached.  The model uses
+  the exact Hessian rather than Gauss-Newton because, with the goal ~1e2 m away, the
+  curvature of eq. 2's heading rotation times ``p - g`` dominates ``J_nav``'s Hessian, and a
+  step along a curved active barrier needs the constraint curvature.
 
 Initial guesses: a random search over a lattice of block-constant manoeuvres, "swerve then
 pursue" sequences, the warm start and random sequences; the optimiser runs from the best

@@ -48,7 +48,7 @@ class Leg:
 
 @dataclass(frozen=True)
 class LoopConfig:
-    """Everything the closed loop needs besides the world (built by ``missions``)."""
+    """Everything the closed loop needs besides the truth (built by ``missions``)."""
 
     legs: tuple[Leg, ...]
     start_pose: tuple[float, float, float]
@@ -72,7 +72,7 @@ class LoopConfig:
 
 
 @dataclass
-class World:
+class GroundTruth:
     """Ground truth of one run: landmark positions, trunk radius, and an optional prior map."""
 
     landmarks: NDArray[np.float64]
@@ -80,17 +80,20 @@ class World:
     prior_means: NDArray[np.float64] | None = None
     prior_covs: NDArray[np.float64] | None = None
 
+    def __post_init__(self) -> None:
+        self._forest = Forest(self.landmarks, self.trunk_radius)
+
     def clearance(self, point: NDArray[np.float64]) -> float:
         """Distance from ``point`` to the nearest true trunk surface [m] (``inf`` without landmarks)."""
-        return float(Forest(self.landmarks, self.trunk_radius).clearance(point))
+        return float(self._forest.clearance(point))
 
 
 class ClosedLoop:
     """One simulated mission: truth, sensors, SLAM and planner in the loop."""
 
-    def __init__(self, config: LoopConfig, world: World, rngs: dict[str, np.random.Generator], record: bool = False):
+    def __init__(self, config: LoopConfig, truth: GroundTruth, rngs: dict[str, np.random.Generator], record: bool = False):
         self.cfg = config
-        self.world = world
+        self.truth = truth
         self.rng_sensors = rngs["sensors"]
         self.rng_planner = rngs["planner"]
         self.true_pose = np.array(config.start_pose, dtype=float)
@@ -99,8 +102,8 @@ class ClosedLoop:
         # start pose known to 0.1 m / 0.01 rad, speed to 0.1 m/s (assumed); biases from the IMU spec
         p0 = vehicle_prior_covariance(config.imu, position_sigma=0.1, heading_sigma=0.01, velocity_sigma=0.1)
         self.slam = BearingSlam(x0, p0, config.imu, config.camera, config.range_prior)
-        if world.prior_means is not None:
-            self.slam.add_landmark_priors(np.arange(len(world.prior_means)), world.prior_means, world.prior_covs)
+        if truth.prior_means is not None:
+            self.slam.add_landmark_priors(np.arange(len(truth.prior_means)), truth.prior_means, truth.prior_covs)
         self.rate = horizon.UncertaintyRate()
         self.vision_every = max(1, int(round(1.0 / (config.camera.rate_hz * config.dt))))
         self.record = record
@@ -181,9 +184,9 @@ class ClosedLoop:
             position = self.true_pose[:2]
             cost_goal = goal_fixed if goal_fixed is not None else self._goal(leg)
             cost += w_u0 * u2**2 + (0.0 if cost_goal is None else w_nav0 * float(np.sum((position - cost_goal) ** 2)))
-            clear = self.world.clearance(position)
+            clear = self.truth.clearance(position)
             min_clear = min(min_clear, clear)
-            violations += int(clear + self.world.trunk_radius < cfg.r_safe)
+            violations += int(clear + self.truth.trunk_radius < cfg.r_safe)
             if clear < 0 and not in_collision:
                 collisions += 1
             in_collision = clear < 0
@@ -229,8 +232,8 @@ class ClosedLoop:
     def _vision(self) -> NDArray[np.int64]:
         """Camera epoch: measure, fuse, update the information-velocity estimate; return new ids."""
         cfg = self.cfg
-        ids, bearings = cfg.camera.measure(self.true_pose, self.world.landmarks, self.rng_sensors)
-        near = np.linalg.norm(self.world.landmarks[ids] - self.true_pose[:2], axis=1) >= cfg.min_bearing_range
+        ids, bearings = cfg.camera.measure(self.true_pose, self.truth.landmarks, self.rng_sensors)
+        near = np.linalg.norm(self.truth.landmarks[ids] - self.true_pose[:2], axis=1) >= cfg.min_bearing_range
         ids, bearings = ids[near], bearings[near]
         # every epoch, also an empty one: the first-sight range prior uses the previous epoch's pose
         new_ids = self.slam.update(ids, bearings)
@@ -248,7 +251,7 @@ class ClosedLoop:
         return float(self.cfg.info_weight * np.mean(1.0 / info))
 
     def _snapshot(self) -> None:
-        n = len(self.world.landmarks)
+        n = len(self.truth.landmarks)
         mean = np.full((n, 2), np.nan)
         cov = np.full((n, 2, 2), np.nan)
         ids = self.slam.landmark_ids
@@ -259,7 +262,7 @@ class ClosedLoop:
         self.log["lm_mean"].append(mean)
         self.log["lm_cov"].append(cov)
         self.log["info_cost"].append(self.information_cost())
-        truth = self.world.landmarks[ids] if len(ids) else np.empty((0, 2))
+        truth = self.truth.landmarks[ids] if len(ids) else np.empty((0, 2))
         err = np.linalg.norm(self.slam.landmark_positions() - truth, axis=1) if len(ids) else np.empty(0)
         self.log["mean_error"].append(float(np.mean(err)) if len(err) else np.nan)
         self.log["cov_trace"].append(
@@ -287,6 +290,6 @@ class ClosedLoop:
                 out[key] = padded
             else:
                 out[key] = np.asarray(values)
-        out["trees"] = self.world.landmarks
+        out["trees"] = self.truth.landmarks
         return out
 

@@ -197,7 +197,11 @@ def _vehicle_transform(
 
 
 def bearing_sigmas(sub: NDArray[np.float64]) -> NDArray[np.float64]:
-    """Bearings of eq. 4 (unwrapped) ``(K, S)`` for columns ``[x, y, psi, x_1, y_1, ..., x_K, y_K]``."""
+    """Bearings of eq. 4 (unwrapped) ``(K, S)`` for columns ``[x, y, psi, x_1, y_1, ..., x_K, y_K]``.
+
+    The filter's copy of ``sensors.Camera.bearings`` (the simulated truth), vectorised over the
+    sigma points of the unscented transform.
+    """
     return np.arctan2(sub[4::2] - sub[1], sub[3::2] - sub[0]) - sub[2]
 
 

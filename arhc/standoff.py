@@ -150,7 +150,7 @@ class StandoffPlanner:
         the target's frame a segment between checkpoints stays within ``s^2 / (8 r_turn)`` of its
         chord (the aircraft's arc bulge, ``s = V h``; the target flies straight), and a chord no
         longer than ``c = (V + |v|) h`` with both ends at ``>= sqrt(R^2 + c^2 / 4)`` from the
-        centre stays outside ``R``.  Without the margin the flown distance fell to 39.82 m (100 seeds).
+        centre stays outside ``R``.
         """
         p = self.p
         h = p.ts / CONSTRAINT_SUBSTEPS

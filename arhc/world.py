@@ -1,6 +1,6 @@
 """Seeded worlds: forests of trees (paper Sec. V.A-B) and the random streams of one run.
 
-Every run is keyed by ``(world, seed)``: the forest, the sensor noise and the planner's random
+Every run is keyed by ``(family, seed)``: the forest, the sensor noise and the planner's random
 search each draw from their own child of one ``numpy.random.SeedSequence``.  All horizon
 settings of a seed therefore fly the same forest with the same noise streams (paired
 comparison, DESIGN §2.10).
@@ -17,15 +17,15 @@ from numpy.typing import ArrayLike, NDArray
 STREAMS = ("forest", "sensors", "planner", "prior")
 
 
-def seed_streams(world: str, seed: int) -> dict[str, np.random.Generator]:
-    """Independent generators for one ``(world, seed)``, one per name in ``STREAMS``.
+def seed_streams(family: str, seed: int) -> dict[str, np.random.Generator]:
+    """Independent generators for one ``(family, seed)``, one per name in ``STREAMS``.
 
-    ``world`` names the family of scenarios that share forests (e.g. all navigation variants
-    use ``"forest"``); ``crc32`` keeps the key stable across Python processes.
+    ``family`` names the scenarios that share forests (e.g. all navigation variants use
+    ``"forest"``); ``crc32`` keeps the key stable across Python processes.
     """
     if seed < 0:
         raise ValueError(f"seed must be >= 0, got {seed}")
-    root = np.random.SeedSequence([int(seed), zlib.crc32(world.encode())])
+    root = np.random.SeedSequence([int(seed), zlib.crc32(family.encode())])
     return {name: np.random.default_rng(child) for name, child in zip(STREAMS, root.spawn(len(STREAMS)))}
 
 

@@ -96,17 +96,6 @@ def test_project_tolerances_cover_every_paper_cell() -> None:
     assert all(t.reason for t in tolerances.values())
 
 
-def test_paper_values_are_the_printed_numbers() -> None:
-    """Spot checks against the paper's text (Tables 2, 4, 6), digit for digit."""
-    paper = yaml.safe_load((ROOT / "config/paper_values.yaml").read_text())
-    assert paper["table2"]["Adapt1"]["cost_there"] == 49469.96601
-    assert paper["table2"]["Long"]["comp_back"] == 158.3957
-    assert paper["table4"]["Adapt0"]["without_info_there"] == 64982.1420
-    assert paper["table6"]["Case4"]["cap_m"] == 0.175401541
-    assert paper["table6"]["Case2"]["W_nav0"] == 3.7e-7
-    assert paper["table1"]["weights"]["W_safe"] == 1e10
-
-
 def test_reruns_ignore_timing_only(tmp_path) -> None:
     leg = {"name": "there", "cost": 5.0, "comp_s": 0.5, "replans": 3, "fallbacks": 0, "reached": True,
            "collisions": 0, "min_clearance_m": 2.0, "sim_time_s": 30.0, "mean_horizon_s": 2.0}

@@ -1,0 +1,68 @@
+"""When a leg ends, and the re-plan schedule, on worlds small enough to reason about exactly.
+
+No trees: the vehicle flies a straight line at 10 m/s from (0, 0) towards a goal on the x axis.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from arhc import horizon
+from arhc.costs import Weights
+from arhc.receding import ReplanSchedule
+from arhc.simulation import ClosedLoop, GroundTruth, Leg, LoopConfig
+from arhc.world import seed_streams
+
+WEIGHTS = Weights(w_u0=0.5, w_nav0=0.0037, w_goal=0.0037, w_safe=1e10, w_info0=0.0)
+
+
+def fly(*legs: Leg) -> list[dict]:
+    config = LoopConfig(legs=legs, start_pose=(0.0, 0.0, 0.0), setting=horizon.TABLE2["Short"], weights=WEIGHTS)
+    loop = ClosedLoop(config, GroundTruth(np.empty((0, 2))), seed_streams("test", 0))
+    return [leg.as_dict() for leg in (loop.fly_leg(i) for i in range(len(legs)))]
+
+
+def test_a_leg_ends_when_the_estimate_enters_the_goal_region() -> None:
+    (leg,) = fly(Leg("there", (60.0, 0.0), time_limit_s=30.0, goal_radius=4.0))
+    assert leg["reached"]
+    # straight at 10 m/s: the 4 m region around x = 60 m is entered after (60 - 4) / 10 = 5.6 s
+    assert leg["sim_time_s"] == pytest.approx(5.6, abs=0.05 + 1e-9)
+    assert leg["min_clearance_m"] == np.inf and leg["collisions"] == 0
+
+
+def test_a_leg_out_of_time_is_not_reached() -> None:
+    (leg,) = fly(Leg("there", (200.0, 0.0), time_limit_s=3.0, goal_radius=4.0))
+    assert not leg["reached"] and leg["sim_time_s"] == pytest.approx(3.0)
+
+
+def test_a_leg_that_does_not_stop_at_its_goal_flies_its_whole_time() -> None:
+    (leg,) = fly(Leg("intercept", (30.0, 0.0), time_limit_s=6.0, goal_radius=4.0, stop_at_goal=False))
+    assert leg["reached"] and leg["sim_time_s"] == pytest.approx(6.0)
+
+
+def test_a_leg_without_a_goal_region_completes_after_its_time() -> None:
+    (leg,) = fly(Leg("explore", None, time_limit_s=2.0))
+    assert leg["reached"] and leg["sim_time_s"] == pytest.approx(2.0) and leg["cost"] == pytest.approx(0.0)
+
+
+def test_the_next_leg_starts_where_the_last_ended() -> None:
+    there, back = fly(Leg("there", (40.0, 0.0), 30.0, 4.0), Leg("back", (0.0, 0.0), 30.0, 4.0))
+    assert there["reached"] and back["reached"]
+    assert back["sim_time_s"] > there["sim_time_s"]  # turning round costs time
+
+
+def test_schedule_replans_after_the_control_horizon_or_on_a_trigger() -> None:
+    # Adapt1 without information velocity: 5 s (10 stages), T_c = 0.2 x 5 s = 1 s = 20 steps of 50 ms
+    schedule = ReplanSchedule(horizon.TABLE2["Adapt1"], r_sense=50.0, ts=0.5, dt=0.05)
+    assert schedule.due(triggered=False)  # no plan yet
+    stages = schedule.horizon(speed_hat=10.0, uncertainty_rate=0.0, triggered=False)
+    assert stages == 10
+    schedule.replanned(0.0, stages, False, cpu_s=0.1, fallbacks=0)
+    for step in range(20):
+        assert not schedule.due(triggered=False)
+        assert schedule.stage(stages) == step // 10  # stage j covers [0.5 j, 0.5 (j + 1)) s
+        schedule.advance()
+    assert schedule.due(triggered=False)
+    assert schedule.warm_start(np.arange(10.0), 10).tolist() == [2, 3, 4, 5, 6, 7, 8, 9, 9, 9]  # 1 s flown
+    assert schedule.horizon(10.0, 0.0, triggered=True) == 3  # a new landmark: the short horizon, 1.5 s
