@@ -21,7 +21,7 @@ configfile: "config/config.yaml"
 
 validate(config, "workflow/schemas/config.schema.yaml")
 
-# Jobs already fill the cores: one BLAS/OpenMP/numba thread each (DESIGN §4).  Jobs inherit the
+# Jobs already fill the cores: one BLAS/OpenMP/numba thread each (docs/design.md#seed-blocks-code-inputs-and-threads).  Jobs inherit the
 # environment of this process, also when re-parsed on a cluster node.
 for _threads_variable in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS", "NUMBA_NUM_THREADS"):
     os.environ[_threads_variable] = "1"

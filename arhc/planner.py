@@ -5,7 +5,7 @@ random search.  :func:`plan` does the same with one of two backends behind one i
 minimise the same ``J`` (:mod:`arhc.costs`) and report it at the returned plan.
 
 * ``"slsqp"`` -- ``scipy.optimize.minimize(method="SLSQP")``, the counterpart of ``fmincon``.
-  ``W_safe = 1e10`` as a hinge penalty breaks gradient solvers (DESIGN §2.6), so the barrier
+  ``W_safe = 1e10`` as a hinge penalty breaks gradient solvers (docs/design.md#safety-barrier-eqs-10-11-38-39), so the barrier
   region is posed as inequality constraints ``d^T A d >= r_barrier^2`` at every stage that can
   reach an obstacle (the exact-penalty equivalent: a feasible plan has ``J_safe = 0``) with
   analytic Jacobians, and the objective handed to SLSQP is ``J_u + J_nav + J_info``.
@@ -57,7 +57,7 @@ from arhc.dynamics import rollout, step, wrap_angle
 BACKENDS = ("slsqp", "scp")
 
 #: SLSQP ftol on the objective normalised to unit mean curvature (``_curvature_scale``).  The default
-#: (1e-6) stops early (DESIGN §4: ~0.98x the start cost); this one converges to the reference.
+#: (1e-6) stops early (docs/design.md#planner-initial-guess-and-solver: ~0.98x the start cost); this one converges to the reference.
 SLSQP_FTOL = 1e-9
 #: Constraints ask for ``d^T A d / r_barrier^2 - 1 >= BARRIER_MARGIN``: the optimisers meet
 #: constraints to ~1e-10, and a violation that small still costs ``W_safe * 1e-10 * r^2 ~ 10``.

@@ -6,7 +6,7 @@
 run_label: "Full reproduction (100 seeds per setting)"
 
 # Seeds of every (scenario, setting).  The paper averages 100 runs (Sec. V.A, V.B).  Seed s flies
-# the same forest and the same noise streams in every setting (paired comparison, DESIGN §2.10).
+# the same forest and the same noise streams in every setting (paired comparison, docs/design.md#forests-and-paired-seeds).
 seeds:
   first: 0
   count: 100
@@ -85,13 +85,13 @@ tolerances: config/tolerances.yaml
 # Choices of this reproduction where the paper is silent or ambiguous (listed in report/index.md
 # beside the effective parameters of every scenario, which carry the remaining assumed values).
 assumptions:
-  - "Eq. 34 is read as T_plan = max(w1 r_sense/u_hat, w2 r_sense/u_eff) with a new landmark forcing w1 r_sense/u_hat: the printed form makes Adapt0-Adapt3 identical to Long (DESIGN §2.1)."
-  - "u_eff (eq. 35) uses the backward difference of mean sqrt(trace P_rel,i) over the landmarks in view at two consecutive vision epochs, clamped to u_eff >= u_hat (DESIGN §2.2)."
+  - "Eq. 34 is read as T_plan = max(w1 r_sense/u_hat, w2 r_sense/u_eff) with a new landmark forcing w1 r_sense/u_hat: the printed form makes Adapt0-Adapt3 identical to Long (docs/design.md#adaptive-horizon-eq-34-table-2)."
+  - "u_eff (eq. 35) uses the backward difference of mean sqrt(trace P_rel,i) over the landmarks in view at two consecutive vision epochs, clamped to u_eff >= u_hat (docs/design.md#effective-speed-eq-35)."
   - "sinc(0) = 1 (eq. 3 prints 0)."
   - "Speed is fixed at 10 m/s; the decision variables are turn rates |u2| <= 1 rad/s."
   - "Final trajectory cost (Tables 2, 4) = sum over the 20 Hz steps of the true path of W_u0 u2^2 + W_nav0 ||p - p_goal||^2 with the unscaled weights; compute = planner CPU seconds (random search + SQP) per leg."
   - "A leg ends when the estimated position is within 4 m of its goal or at the leg time limit (then recorded as not reached); the return leg starts where the outbound leg ended."
-  - "Obstacles enter the optimiser as inequality constraints (the exact-penalty equivalent of W_safe = 1e10); the reported cost is the paper's J (DESIGN §2.6)."
+  - "Obstacles enter the optimiser as inequality constraints (the exact-penalty equivalent of W_safe = 1e10); the reported cost is the paper's J (docs/design.md#safety-barrier-eqs-10-11-38-39)."
   - "Forest: 100 (exploration 50) trees uniform over [0, 300] x [-100, 100] m, 8 m apart, none within 10 m of start or goal, trunk radius 0.5 m (collision) and r_safe 4 m (safety)."
   - "All settings of one seed share the forest and the noise streams; navigation variants share forests seed by seed, so cross-scenario comparisons (Table 4) are paired too."
   - "Compute is compared as ratios between settings, never in seconds (the paper's are Matlab on 2007 hardware)."
