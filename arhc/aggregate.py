@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import json
 import math
-import os
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -22,6 +21,8 @@ import numpy as np
 import pandas as pd
 import yaml
 from numpy.typing import ArrayLike, NDArray
+
+from arhc.outputs import write_text
 
 #: Top-level result keys that are not per-run numbers.
 RUN_META = ("scenario", "setting", "seed", "params", "legs", "versions")
@@ -371,22 +372,9 @@ def summary_markdown(summary: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n"
 
 
-def write_text_atomic(path: str | Path, text: str) -> None:
-    """Write ``text`` through a temporary file and ``os.replace`` (readers never see half a file)."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    try:
-        tmp.write_text(text)
-        os.replace(tmp, path)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
-
-
 def write_frame(frame: pd.DataFrame, path: str | Path) -> None:
     """CSV of a frame, written atomically."""
-    write_text_atomic(path, frame.to_csv(index=False))
+    write_text(path, frame.to_csv(index=False))
 
 
 def read_frame(path: str | Path) -> pd.DataFrame:
@@ -394,15 +382,15 @@ def read_frame(path: str | Path) -> pd.DataFrame:
 
 
 def write_json(obj: Any, path: str | Path) -> None:
-    write_text_atomic(path, json.dumps(obj, indent=1, sort_keys=True) + "\n")
+    write_text(path, json.dumps(obj, indent=1, sort_keys=True) + "\n")
 
 
 def write_table(cells: pd.DataFrame, csv_path: str | Path, md_path: str | Path) -> None:
     """A table as CSV (one row per cell) and Markdown (wide)."""
     write_frame(cells, csv_path)
-    write_text_atomic(md_path, cells_markdown(cells))
+    write_text(md_path, cells_markdown(cells))
 
 
 def write_summary(summary: pd.DataFrame, csv_path: str | Path, md_path: str | Path) -> None:
     write_frame(summary, csv_path)
-    write_text_atomic(md_path, summary_markdown(summary))
+    write_text(md_path, summary_markdown(summary))

@@ -69,6 +69,11 @@ def write_atomic(path: str | Path, write: Writer) -> None:
     OutputSet({str(path): path}, create_folders=False).commit({str(path): write})
 
 
+def write_text(path: str | Path, text: str) -> None:
+    """Write a text file atomically (:func:`write_atomic`)."""
+    write_atomic(path, text_writer(text))
+
+
 class OutputSet:
     """Output files named by an option (``{"--out": path}``), checked now and written later together.
 

@@ -22,7 +22,8 @@ from typing import Any
 
 import pandas as pd
 
-from arhc.aggregate import format_number, write_text_atomic
+from arhc.aggregate import format_number
+from arhc.outputs import write_text
 from arhc.claims import FAILS, HOLDS, INCONCLUSIVE, NOT_EVALUATED
 from arhc.tolerance import UNCHECKED
 
@@ -307,4 +308,4 @@ def write_index(
         assumptions_section(config, params),
         environment_section(config, benchmarks),
     ]
-    write_text_atomic(out, "\n".join(parts))
+    write_text(out, "\n".join(parts))

@@ -3,6 +3,7 @@
 import sys
 
 from arhc import aggregate, tolerance
+from arhc.outputs import write_text
 
 log = open(snakemake.log[0], "w")
 failures = tolerance.failing_cells(aggregate.read_frame(snakemake.input.cells)) + tolerance.failing_reruns(
@@ -13,4 +14,4 @@ print(message, file=log)
 if failures:
     print(message, file=sys.stderr)
     sys.exit(1)
-aggregate.write_text_atomic(snakemake.output[0], message + "\n")
+write_text(snakemake.output[0], message + "\n")

@@ -7,9 +7,9 @@ import sys
 
 import yaml
 
-from arhc.aggregate import write_text_atomic
+from arhc.outputs import write_text
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 
 header = f"# parameter overrides of scenario {snakemake.wildcards.scenario} (config/config.yaml)\n"
-write_text_atomic(snakemake.output[0], header + yaml.safe_dump(dict(snakemake.params.overrides), sort_keys=True))
+write_text(snakemake.output[0], header + yaml.safe_dump(dict(snakemake.params.overrides), sort_keys=True))
