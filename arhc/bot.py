@@ -24,10 +24,6 @@ exactly the information of the measurements taken at ``t_k`` per unit time,
 
 from __future__ import annotations
 
-import os
-from collections.abc import Callable
-from pathlib import Path
-
 import numpy as np
 import pandas as pd
 from numpy.typing import ArrayLike, NDArray
@@ -160,34 +156,3 @@ def case_cap_times(**cap_params: ArrayLike) -> dict[str, NDArray[np.float64]]:
     caps = cap_times(**cap_params)
     return {"single": caps[:1], "cooperative": caps}
 
-
-def _replace_atomically(path: Path, write: Callable[[Path], object]) -> None:
-    """Write through ``write(tmp_path)`` to a temporary file beside ``path``, then rename.
-
-    A reader never sees a half-written file; the temporary name carries the process id so
-    concurrent writers do not collide.
-    """
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    try:
-        write(tmp)
-        os.replace(tmp, path)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
-
-
-def write_figure4_outputs(out_dir: Path) -> tuple[Path, Path]:
-    """Compute the default BOT example and write ``fig04.csv`` and ``fig04.png`` atomically.
-
-    Returns the ``(csv, png)`` paths.
-    """
-    # Imported here so that computing the example does not load matplotlib.
-    from arhc.figures.fig04 import plot_figure4
-
-    out_dir = Path(out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
-    df = bot_example()
-    csv_path, png_path = out_dir / "fig04.csv", out_dir / "fig04.png"
-    _replace_atomically(csv_path, lambda tmp: df.to_csv(tmp, index=False))
-    _replace_atomically(png_path, lambda tmp: plot_figure4(df, tmp, case_cap_times()))
-    return csv_path, png_path

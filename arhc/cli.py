@@ -84,7 +84,7 @@ def _fig4(out_dir: Path) -> int:
         raise OutputError(f"--out {out_dir}: exists and is not a directory; give a folder")
     outputs = OutputSet({"--out": out_dir / "fig04.csv"})  # the folder is creatable and writable
     try:
-        from .bot import write_figure4_outputs
+        from .figures.fig04 import write_figure4_outputs
 
         for path in write_figure4_outputs(out_dir):
             print(path)

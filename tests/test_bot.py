@@ -1,7 +1,6 @@
 """The bearings-only tracking example of Fig. 4 against its geometry."""
 
 import numpy as np
-import pandas as pd
 import pytest
 
 from arhc import bot
@@ -107,10 +106,3 @@ def test_bad_parameters_raise(kwargs, key):
     with pytest.raises(ValueError, match=key):
         bot.bot_example(**kwargs)
 
-
-def test_write_figure4_outputs(tmp_path):
-    csv_path, png_path = bot.write_figure4_outputs(tmp_path / "out")
-    assert csv_path.name == "fig04.csv" and png_path.name == "fig04.png"
-    assert png_path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    pd.testing.assert_frame_equal(pd.read_csv(csv_path), bot.bot_example(), check_exact=False, rtol=1e-12)
-    assert sorted(p.name for p in csv_path.parent.iterdir()) == ["fig04.csv", "fig04.png"]  # no temp files left

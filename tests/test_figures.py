@@ -1,4 +1,4 @@
-"""Figure helpers and renderers on synthetic data: geometry against closed forms, error bars of 3 sigma."""
+"""Figure helpers and renderers on synthetic data: geometry against closed forms, error bars of 3 sigma, Figure 4's files."""
 
 from __future__ import annotations
 
@@ -8,7 +8,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from arhc.figures import common, fig05, fig06
+from arhc import bot
+from arhc.figures import common, fig04, fig05, fig06
 
 
 def test_ellipse_axes_of_a_rotated_covariance() -> None:
@@ -70,3 +71,11 @@ def test_snapshot_figure_from_a_synthetic_trace(tmp_path) -> None:
     titles = [ax.get_title() for ax in fig.axes if ax.get_visible()]
     # half of 9.95 s is 4.975 s: the last sample before it is t[99] (outbound), the end t[199] (return)
     assert titles == [f"t = {t[99]:.1f} s (there), T_h = 3.0 s", f"t = {t[199]:.1f} s (back), T_h = 3.0 s"]
+
+
+def test_write_figure4_outputs(tmp_path) -> None:
+    csv_path, png_path = fig04.write_figure4_outputs(tmp_path / "out")
+    assert csv_path.name == "fig04.csv" and png_path.name == "fig04.png"
+    assert png_path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    pd.testing.assert_frame_equal(pd.read_csv(csv_path), bot.bot_example(), check_exact=False, rtol=1e-12)
+    assert sorted(p.name for p in csv_path.parent.iterdir()) == ["fig04.csv", "fig04.png"]  # no temp files left

@@ -2,12 +2,14 @@
 
 A 3 x 3 grid: rows are the information ``eta`` (eqs. 29-31), its velocity and its acceleration;
 columns the D, A and E criteria.  Each panel shows UAV 1 alone and both UAVs, with open
-circles where each UAV is at its closest approach point (CAP).
+circles where each UAV is at its closest approach point (CAP).  :func:`write_figure4_outputs`
+computes the example (:mod:`arhc.bot`) and writes the figure and its data.
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+import os
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 
 import matplotlib
@@ -18,7 +20,7 @@ import matplotlib.pyplot as plt  # noqa: E402  (after the backend is chosen)
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from arhc.bot import CASES, CRITERIA, case_cap_times  # noqa: E402
+from arhc.bot import CASES, CRITERIA, bot_example, case_cap_times  # noqa: E402
 
 CASE_STYLE = {
     "single": {"color": "tab:blue", "linestyle": "--", "label": "UAV 1 only"},
@@ -142,3 +144,40 @@ def plot_figure4(
     )
     fig.savefig(path, format="png", dpi=150)
     plt.close(fig)
+
+
+def _replace_atomically(path: Path, write: Callable[[Path], object]) -> None:
+    """Write through ``write(tmp_path)`` to a temporary file beside ``path``, then rename.
+
+    A reader never sees a half-written file; the temporary name carries the process id so
+    concurrent writers do not collide.
+    """
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
+
+
+def write_figure4_outputs(out_dir: Path | str) -> tuple[Path, Path]:
+    """Compute the default BOT example and write ``fig04.csv`` and ``fig04.png`` atomically.
+
+    Parameters
+    ----------
+    out_dir : Path or str
+        Output folder, created if missing.
+
+    Returns
+    -------
+    tuple of Path
+        The ``(csv, png)`` paths.
+    """
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    df = bot_example()
+    csv_path, png_path = out_dir / "fig04.csv", out_dir / "fig04.png"
+    _replace_atomically(csv_path, lambda tmp: df.to_csv(tmp, index=False))
+    _replace_atomically(png_path, lambda tmp: plot_figure4(df, tmp, case_cap_times()))
+    return csv_path, png_path

@@ -5,7 +5,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from arhc.bot import write_figure4_outputs
+from arhc.figures.fig04 import write_figure4_outputs
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 

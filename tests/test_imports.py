@@ -1,0 +1,91 @@
+"""No import cycle between the modules of ``arhc``.
+
+Static: every module's source is parsed, nothing is imported.  An edge ``a -> b`` is any
+``import`` of module ``b`` in ``a``, at module level or inside a function, absolute or relative;
+``from p import n`` names ``p`` and, when it is a module, ``p.n``.
+"""
+
+from __future__ import annotations
+
+import ast
+import pkgutil
+from collections.abc import Mapping
+from pathlib import Path
+
+PACKAGE = Path(__file__).resolve().parents[1] / "arhc"
+
+
+def modules(path: Path, name: str) -> dict[str, Path]:
+    """Source file of every module of the package at ``path`` (dotted name -> file), subpackages included."""
+    found = {name: path / "__init__.py"}
+    for info in pkgutil.iter_modules([str(path)]):
+        if info.ispkg:
+            found.update(modules(path / info.name, f"{name}.{info.name}"))
+        else:
+            found[f"{name}.{info.name}"] = path / f"{info.name}.py"
+    return found
+
+
+def imports(name: str, source: Path) -> set[str]:
+    """Dotted names that module ``name`` (its file ``source``) imports, relative imports resolved."""
+    # the package a relative import starts from: the module's own for a package's __init__
+    package = name.split(".") if source.name == "__init__.py" else name.split(".")[:-1]
+    named: set[str] = set()
+    for node in ast.walk(ast.parse(source.read_text(), filename=str(source))):
+        if isinstance(node, ast.Import):
+            named.update(alias.name for alias in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = ".".join(package[: len(package) - node.level + 1] + ([node.module] if node.module else []))
+            else:
+                base = node.module
+            named.add(base)
+            named.update(f"{base}.{alias.name}" for alias in node.names)
+    return named
+
+
+def import_graph(sources: Mapping[str, Path]) -> dict[str, set[str]]:
+    """Module -> the modules of ``sources`` it imports (itself left out)."""
+    return {name: (imports(name, source) & sources.keys()) - {name} for name, source in sources.items()}
+
+
+def cycles(graph: Mapping[str, set[str]]) -> list[list[str]]:
+    """One cycle (first module repeated at the end) per back edge of a depth-first search."""
+    found: list[list[str]] = []
+    done: set[str] = set()
+    path: list[str] = []
+
+    def visit(module: str) -> None:
+        path.append(module)
+        for target in sorted(graph[module]):
+            if target in path:
+                found.append(path[path.index(target) :] + [target])
+            elif target not in done:
+                visit(target)
+        path.pop()
+        done.add(module)
+
+    for module in sorted(graph):
+        if module not in done:
+            visit(module)
+    return found
+
+
+def test_arhc_has_no_import_cycle() -> None:
+    sources = modules(PACKAGE, "arhc")
+    assert {"arhc.bot", "arhc.cli", "arhc.figures.common"} <= sources.keys()  # subpackages are walked
+    found = cycles(import_graph(sources))
+    assert not found, "import cycles in arhc:\n" + "\n".join(" -> ".join(cycle) for cycle in found)
+
+
+def test_a_cycle_through_a_relative_import_in_a_function_is_found(tmp_path: Path) -> None:
+    package = tmp_path / "pkg"
+    (package / "sub").mkdir(parents=True)
+    (package / "__init__.py").write_text("")
+    (package / "sub" / "__init__.py").write_text("")
+    (package / "model.py").write_text("def draw():\n    from .sub.plot import plot\n    return plot\n")
+    (package / "sub" / "plot.py").write_text("from ..model import draw\nplot = None\n")
+    (package / "other.py").write_text("import pkg.model\nfrom pkg import sub\n")
+    graph = import_graph(modules(package, "pkg"))
+    assert graph["pkg.other"] == {"pkg", "pkg.model", "pkg.sub"}
+    assert cycles(graph) == [["pkg.model", "pkg.sub.plot", "pkg.model"]]
