@@ -1,0 +1,193 @@
+"""The paper's Tables 1-6 and Figures 4-13: what each shows, the scenarios behind it, its caption.
+
+This is the one list of the paper's products.  The pipeline's targets, input functions and
+wildcard constraints (``workflow/rules/*.smk``), the headings of ``report/index.md``
+(:mod:`arhc.reporting`), the captions of Snakemake's HTML report and the scenarios a table is
+built from (:mod:`arhc.aggregate`) are derived from it.  It uses the standard library only, so
+the workflow imports it while parsing without loading the numerical stack.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from types import MappingProxyType
+from typing import Literal, TypeVar, get_args
+
+#: How a figure is made: ``"bot"`` computes the bearings-only example itself, ``"trace"`` draws
+#: traced runs of its scenario, ``"cost_compute"`` draws the aggregate of its scenario.
+FigureKind = Literal["bot", "trace", "cost_compute"]
+FIGURE_KINDS: tuple[FigureKind, ...] = get_args(FigureKind)
+
+
+@dataclass(frozen=True)
+class Table:
+    """One of the paper's tables.
+
+    Attributes
+    ----------
+    id : str
+        ``"table<N>"``, the stem of its output files.
+    title : str
+        What the table shows (without the ``"Table N."`` label).
+    scenarios : tuple of str
+        The scenarios whose aggregates it is built from.
+    """
+
+    id: str
+    title: str
+    scenarios: tuple[str, ...]
+
+    @property
+    def heading(self) -> str:
+        """Label and title, e.g. ``"Table 2. Adaptive parameters, ..."``."""
+        return f"Table {int(self.id.removeprefix('table'))}. {self.title}"
+
+
+@dataclass(frozen=True)
+class Figure:
+    """One of the paper's figures.
+
+    Attributes
+    ----------
+    id : str
+        ``"fig<NN>"``, the stem of its PNG and of its module in :mod:`arhc.figures`.
+    kind : {"bot", "trace", "cost_compute"}
+        How it is made (see :data:`FigureKind`).
+    scenario : str or None
+        The scenario it draws; ``None`` for the bearings-only example, which runs no scenario.
+    title : str
+        What it shows (without the ``"Figure N."`` label); a cost-vs-compute figure also
+        carries it in the image.
+    caption : str
+        The text under it in the reports.
+    """
+
+    id: str
+    kind: FigureKind
+    scenario: str | None
+    title: str
+    caption: str
+
+    def __post_init__(self) -> None:
+        if self.kind not in FIGURE_KINDS:
+            raise ValueError(f"{self.id}: kind {self.kind!r} is not one of {FIGURE_KINDS}")
+        if (self.scenario is None) != (self.kind == "bot"):
+            raise ValueError(f"{self.id}: a {self.kind!r} figure {'has no' if self.kind == 'bot' else 'needs a'} scenario")
+
+    @property
+    def heading(self) -> str:
+        """Label and title, e.g. ``"Figure 6. Navigation with fixed-radius obstacles (nav-fixed)"``."""
+        return f"Figure {int(self.id.removeprefix('fig'))}. {self.title}"
+
+
+Product = TypeVar("Product", Table, Figure)
+
+
+def _by_id(*products: Product) -> Mapping[str, Product]:
+    """Read-only mapping id -> product, in the paper's order."""
+    return MappingProxyType({product.id: product for product in products})
+
+
+TABLES: Mapping[str, Table] = _by_id(
+    Table("table1", "Weights of the ARHC objective, navigation with control and navigation costs only", ("nav-fixed",)),
+    Table(
+        "table2",
+        "Adaptive parameters, final trajectory cost and compute per leg, navigation with fixed-radius obstacles (nav-fixed)",
+        ("nav-fixed",),
+    ),
+    Table("table3", "Weights of the ARHC objective, navigation with information cost", ("nav-info",)),
+    Table(
+        "table4",
+        "Navigation plus control cost with (nav-info) and without (nav-mahalanobis) information cost",
+        ("nav-info", "nav-mahalanobis"),
+    ),
+    Table("table5", "Weights of the ARHC objective, exploration", ("exploration",)),
+    Table("table6", "Target prosecution: closest approach (CAP) and trace of the final target covariance", ("intercept",)),
+)
+
+# Figures 6-8 differ only by their scenario.
+_COST_COMPUTE_CAPTION = (
+    "Final trajectory cost versus total planner compute per horizon setting, outbound (left) and "
+    "return (right) legs: coloured marker = mean, error bars = 3 standard deviations, dark marker = "
+    "median over seeds."
+)
+
+FIGURES: Mapping[str, Figure] = _by_id(
+    Figure(
+        "fig04",
+        "bot",
+        None,
+        "Information, its velocity and acceleration in the bearings-only example",
+        "Information (D-, A- and E-optimality, eqs. 29-31), information velocity and acceleration "
+        "versus time in the bearings-only tracking example (two UAVs at 10 m/s, static target at "
+        "(500, 500) m, 360 degree field of view), for UAV 1 alone and for both UAVs; open circles "
+        "mark the closest approach point.",
+    ),
+    Figure(
+        "fig05",
+        "trace",
+        "nav-fixed",
+        "Snapshots of one navigation run (fixed-radius obstacles)",
+        "True trees (grey), estimated trees with 3-sigma ellipses, flown path, current plan and "
+        "camera field of view; the planning horizon is in each panel's title.",
+    ),
+    Figure("fig06", "cost_compute", "nav-fixed", "Navigation with fixed-radius obstacles (nav-fixed)", _COST_COMPUTE_CAPTION),
+    Figure(
+        "fig07",
+        "cost_compute",
+        "nav-mahalanobis",
+        "Navigation with variable-size (Mahalanobis) obstacles (nav-mahalanobis)",
+        _COST_COMPUTE_CAPTION,
+    ),
+    Figure(
+        "fig08",
+        "cost_compute",
+        "nav-info",
+        "Navigation with information cost, Mahalanobis obstacles (nav-info)",
+        _COST_COMPUTE_CAPTION,
+    ),
+    Figure(
+        "fig09",
+        "trace",
+        "exploration",
+        "Snapshots of one exploration run",
+        "Prior and current tree estimates with 3-sigma ellipses, true trees, flown path and camera "
+        "field of view.",
+    ),
+    Figure(
+        "fig10",
+        "trace",
+        "exploration",
+        "Information cost versus time in one exploration run",
+        "Drawn with the mean landmark position error for comparison: the paper notes the cost is not "
+        "monotone although the error decreases.",
+    ),
+    Figure(
+        "fig11",
+        "trace",
+        "intercept",
+        "Intercept paths of Case1-Case4",
+        "Flown paths of the target intercept for Case1-Case4 (increasing navigation weight), with "
+        "the true target and each case's closest approach point.",
+    ),
+    Figure(
+        "fig12",
+        "trace",
+        "standoff",
+        "Snapshots of the cooperative standoff run",
+        "Paths of both aircraft and of the moving target, with the cameras' fields of view.",
+    ),
+    Figure(
+        "fig13",
+        "trace",
+        "standoff",
+        "Information cost and planning horizon versus time in the cooperative standoff run",
+        "Information cost (left axis, logarithmic) and planning horizon (right axis) of the traced run.",
+    ),
+)
+
+
+def figures_of_kind(kind: FigureKind) -> dict[str, Figure]:
+    """The figures made in one way, by id, in the paper's order."""
+    return {name: figure for name, figure in FIGURES.items() if figure.kind == kind}
