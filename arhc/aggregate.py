@@ -23,14 +23,16 @@ import pandas as pd
 import yaml
 from numpy.typing import ArrayLike, NDArray
 
+from arhc.manifest import TABLES
+
 #: Top-level result keys that are not per-run numbers.
 RUN_META = ("scenario", "setting", "seed", "params", "legs", "versions")
 #: Index columns of a legs frame.
 KEYS = ["scenario", "setting", "seed", "leg"]
 #: Result weight keys (``params["weights"]``) -> column names of Tables 1, 3 and 5.
 WEIGHT_COLUMNS = {"w_u0": "W_u0", "w_nav0": "W_nav0", "w_goal": "W_goal", "w_safe": "W_safe", "w_info0": "W_info0"}
-#: Scenario behind each weights table.
-WEIGHT_TABLES = {"table1": "nav-fixed", "table3": "nav-info", "table5": "exploration"}
+#: Scenario behind each weights table (its only one in the manifest).
+WEIGHT_TABLES = {table: TABLES[table].scenarios[0] for table in ("table1", "table3", "table5")}
 #: Columns computed from the paper's numbers rather than transcribed (compute relative to Short).
 DERIVED_COLUMNS = {"table2": ("comp_there_ratio", "comp_back_ratio")}
 CELL_COLUMNS = ["table", "row", "column", "statistic", "value", "paper", "n", "mean", "median", "std", "ci_low", "ci_high"]

@@ -24,29 +24,10 @@ import pandas as pd
 
 from arhc.aggregate import format_number, write_text_atomic
 from arhc.claims import FAILS, HOLDS, INCONCLUSIVE, NOT_EVALUATED
+from arhc.manifest import FIGURES, TABLES
 from arhc.tolerance import UNCHECKED
 
 PACKAGES = ("arhc", "numpy", "scipy", "pandas", "matplotlib", "numba", "cvxpy", "clarabel", "filterpy", "pyyaml", "snakemake")
-TABLE_TITLES = {
-    "table1": "Table 1. Weights, navigation with control and navigation costs only",
-    "table2": "Table 2. Adaptive parameters, final cost and compute per leg (nav-fixed)",
-    "table3": "Table 3. Weights, navigation with information cost",
-    "table4": "Table 4. Navigation + control cost with (nav-info) and without (nav-mahalanobis) information cost",
-    "table5": "Table 5. Weights, exploration",
-    "table6": "Table 6. Target prosecution",
-}
-FIGURE_CAPTIONS = {
-    "fig04": "Figure 4. Information (D, A, E), its velocity and acceleration in the bearings-only example; circles: closest approach.",
-    "fig05": "Figure 5. Snapshots of one navigation run (fixed-radius obstacles); planning horizon in each title.",
-    "fig06": "Figure 6. Final cost vs compute, fixed-radius obstacles: mean ± 3σ (coloured), median (black); outbound | return.",
-    "fig07": "Figure 7. Final cost vs compute, Mahalanobis obstacles: mean ± 3σ (coloured), median (black); outbound | return.",
-    "fig08": "Figure 8. Final cost vs compute with information cost: mean ± 3σ (coloured), median (black); outbound | return.",
-    "fig09": "Figure 9. Snapshots of one exploration run.",
-    "fig10": "Figure 10. Exploration information cost vs time, with the mean landmark error.",
-    "fig11": "Figure 11. Intercept paths of Case1-Case4; circles: closest approach point.",
-    "fig12": "Figure 12. Snapshots of the cooperative standoff run.",
-    "fig13": "Figure 13. Standoff information cost and planning horizon vs time.",
-}
 SESSION_GAP_S = 60.0  # idle time [s] that separates two Snakemake invocations in the job records
 VERDICT_MARK = {HOLDS: "✅ holds", FAILS: "❌ does not hold", INCONCLUSIVE: "❔ inconclusive", NOT_EVALUATED: "– not evaluated"}
 
@@ -202,7 +183,7 @@ def tables_section(tables: Sequence[str | Path]) -> str:
     out = ["## Tables 1-6\n", "Cells: ours = mean over seeds [95% bootstrap CI of the mean] and median (med), then the paper's value as printed. "
            "Compute is compared as the ratio to Short (`comp_*_ratio`), never in seconds.\n"]
     for path in map(Path, tables):
-        out.append(f"### {TABLE_TITLES.get(path.stem, path.stem)}\n\n{path.read_text()}\nCSV: `report/tables/{path.stem}.csv`\n")
+        out.append(f"### {TABLES[path.stem].heading}\n\n{path.read_text()}\nCSV: `report/tables/{path.stem}.csv`\n")
     return "\n".join(out)
 
 
@@ -210,7 +191,8 @@ def figures_section(figures: Sequence[str | Path], index_dir: Path) -> str:
     out = ["## Figures 4-13\n", "Rebuild one with e.g. `snakemake --profile workflow/profiles/default report/figures/fig06.png`.\n"]
     for path in map(Path, figures):
         relative = os.path.relpath(path, index_dir)
-        out.append(f"### {FIGURE_CAPTIONS.get(path.stem, path.stem)}\n\n![{path.stem}]({relative})\n")
+        figure = FIGURES[path.stem]
+        out.append(f"### {figure.heading}\n\n![{path.stem}]({relative})\n\n{figure.caption}\n")
     return "\n".join(out)
 
 

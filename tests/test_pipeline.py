@@ -115,7 +115,7 @@ def test_dag_of_the_full_configuration() -> None:
     assert counts["simulate"] == pairs * config["seeds"]["count"] // config["batch_size"]
     assert counts["trace"] == traced
     assert counts["table"] == 6 and counts["summary_table"] == len(config["scenarios"])
-    assert counts["cost_compute_figure"] == 3 and counts["fig04"] == 1
+    assert counts["fig04"] == 1 and counts["cost_compute_figure"] == 3 and counts["trace_figure"] == 6
     for rule in ("aggregate", "claims", "compare", "report_index"):
         assert counts[rule] >= 1
 

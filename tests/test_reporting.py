@@ -57,7 +57,8 @@ def test_write_index_has_every_section(tmp_path) -> None:
                     "## Figures 4-13", "## Runs per scenario", "## Assumptions", "## Run"):
         assert heading in text
     assert "**1 outside their tolerance**" in text and "table2.Short.a" in text
-    assert "![fig06](figures/fig06.png)" in text
+    assert "### Figure 6. Navigation with fixed-radius obstacles (nav-fixed)\n\n![fig06](figures/fig06.png)\n\nFinal trajectory cost" in text
+    assert "### Table 2. Adaptive parameters" in text
     assert "- an assumption" in text and "| n_trees | 100 | config |" in text
     assert "1 of 1 traced re-runs reproduce" in text
     assert "**Machine.** cores:" in text and "snakemake" in text

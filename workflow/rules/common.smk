@@ -9,6 +9,8 @@
 import re
 from pathlib import Path
 
+from arhc import manifest
+
 SEED_DIGITS = 4
 BLOCK_DIGITS = SEED_DIGITS - {1: 0, 10: 1, 100: 2}[config["batch_size"]]
 SLOT_DIGITS = SEED_DIGITS - BLOCK_DIGITS
@@ -24,8 +26,13 @@ TRACE = "results/traces/{scenario}/{setting}/seed{seed}.npz"
 TRACE_RESULT = "results/traces/{scenario}/{setting}/seed{seed}.json"
 
 
+def one_of(names):
+    """Wildcard constraint matching exactly one of `names`."""
+    return "|".join(re.escape(name) for name in names)
+
+
 wildcard_constraints:
-    scenario="|".join(re.escape(name) for name in SCENARIOS),
+    scenario=one_of(SCENARIOS),
     setting=r"[A-Za-z][A-Za-z0-9]*",
     seed=rf"\d{{{SEED_DIGITS}}}",
     block=rf"\d{{{BLOCK_DIGITS}}}",
@@ -101,7 +108,8 @@ def _check_config():
         for seed in traced["seeds"]:
             if seed not in scenario_seeds(scenario):
                 raise ValueError(f"config traces.{scenario}.seeds: seed {seed} is not simulated for {scenario!r}")
-    for figure, scenario in FIGURE_RUNS.items():
+    for figure, spec in TRACE_FIGURES.items():
+        scenario = spec.scenario
         if scenario not in SCENARIOS:
             continue
         run = config["figures"][figure]
@@ -121,33 +129,25 @@ def _check_config():
             raise ValueError(f"config scenarios.{scenario}.params: {error}") from None
 
 
-#: The scenario whose trace each trace figure draws.
-FIGURE_RUNS = {
-    "fig05": "nav-fixed",
-    "fig09": "exploration",
-    "fig10": "exploration",
-    "fig11": "intercept",
-    "fig12": "standoff",
-    "fig13": "standoff",
-}
+#: Figures drawn from traced runs (Figs. 5, 9-13) and from aggregates (Figs. 6-8), by id.
+TRACE_FIGURES = manifest.figures_of_kind("trace")
+COST_COMPUTE_FIGURES = manifest.figures_of_kind("cost_compute")
 
 _check_config()
 
 
-#: The scenarios whose aggregates each table is built from.
-TABLE_SCENARIOS = {
-    "table1": ["nav-fixed"],
-    "table2": ["nav-fixed"],
-    "table3": ["nav-info"],
-    "table4": ["nav-info", "nav-mahalanobis"],
-    "table5": ["exploration"],
-    "table6": ["intercept"],
-}
-TABLES = [table for table, needs in TABLE_SCENARIOS.items() if set(needs) <= set(SCENARIOS)]
+#: Tables and figures (ids, the paper's order) whose scenarios are all configured.
+TABLES = [table for table, spec in manifest.TABLES.items() if set(spec.scenarios) <= set(SCENARIOS)]
+FIGURES = [figure for figure, spec in manifest.FIGURES.items() if spec.scenario in (None, *SCENARIOS)]
+
+
+def table_scenarios(wildcards):
+    """The scenarios one table is built from (`table` wildcard)."""
+    return list(manifest.TABLES[wildcards.table].scenarios)
 
 
 def table_inputs(wildcards):
-    needs = TABLE_SCENARIOS[wildcards.table]
+    needs = table_scenarios(wildcards)
     return {
         "legs": [f"results/aggregate/{scenario}/legs.csv" for scenario in needs],
         "params": [f"results/aggregate/{scenario}/params.json" for scenario in needs],
@@ -155,18 +155,10 @@ def table_inputs(wildcards):
     }
 
 
-#: Scenario behind each of Figures 6-8 (final cost vs compute, outbound and return panels).
-COST_COMPUTE_FIGURES = {"fig06": "nav-fixed", "fig07": "nav-mahalanobis", "fig08": "nav-info"}
-FIGURE_SCENARIOS = {**FIGURE_RUNS, **COST_COMPUTE_FIGURES}
-FIGURES = ["fig04"] + sorted(
-    figure for figure, scenario in FIGURE_SCENARIOS.items() if scenario in SCENARIOS
-)
-
-
 def traced_run(figure, pattern=TRACE):
     """Trace file(s) drawn by a trace figure: its configured setting, or every setting."""
     run = config["figures"][figure]
-    scenario = FIGURE_RUNS[figure]
+    scenario = TRACE_FIGURES[figure].scenario
     if scenario not in SCENARIOS:
         return []
     settings = [run["setting"]] if "setting" in run else settings_of(scenario)
@@ -207,7 +199,7 @@ def benchmark_files():
 # Code inputs: a job re-runs when the `arhc` code behind its output changes (Snakemake's own
 # `code` trigger only sees the rule's script).  Simulations depend on every module but the
 # pipeline-side ones, so editing a figure, table or claim never re-simulates.
-PIPELINE_MODULES = {"aggregate.py", "claims.py", "tolerance.py", "reporting.py", "bot.py"}
+PIPELINE_MODULES = {"aggregate.py", "claims.py", "tolerance.py", "reporting.py", "bot.py", "manifest.py"}
 SIMULATION_CODE = sorted(str(path) for path in Path("arhc").glob("*.py") if path.name not in PIPELINE_MODULES)
 
 

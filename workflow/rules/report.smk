@@ -11,7 +11,7 @@ rule report_index:
         claims="results/claims.csv",
         cells="results/compare/cells.csv",
         reruns="results/compare/reruns.csv",
-        code=code("reporting"),
+        code=code("reporting", "manifest"),
     output:
         "report/index.md",
     params:

@@ -1,18 +1,19 @@
-# Tables 1-6 of the paper beside its values, and a summary of every scenario's runs.
+# Tables 1-6 of the paper (arhc/manifest.py) beside its values, and a summary of every scenario's runs.
 
 rule table:
     """One of Tables 1-6: regenerated cells (mean, median, 95% CI) beside the paper's values."""
     input:
         unpack(table_inputs),
-        code=code("aggregate"),
+        code=code("aggregate", "manifest"),
     output:
         csv=report("report/tables/{table}.csv", caption="../report/table.rst", category="Tables"),
         md="report/tables/{table}.md",
     params:
-        scenarios=lambda wildcards: TABLE_SCENARIOS[wildcards.table],
+        scenarios=table_scenarios,
         bootstrap=config["bootstrap"],
+        heading=lambda wildcards: manifest.TABLES[wildcards.table].heading,
     wildcard_constraints:
-        table="table[1-6]",
+        table=one_of(manifest.TABLES),
     conda:
         CONDA_ENV
     log:
