@@ -51,7 +51,8 @@ class Figure:
     Attributes
     ----------
     id : str
-        ``"fig<NN>"``, the stem of its PNG and of its module in :mod:`arhc.figures`.
+        ``"fig<NN>"``, the stem of its PNG (and of its module in :mod:`arhc.figures` unless
+        ``kind`` is ``"cost_compute"``, which share :mod:`arhc.figures.cost_compute`).
     kind : {"bot", "trace", "cost_compute"}
         How it is made (see :data:`FigureKind`).
     scenario : str or None

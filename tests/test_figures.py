@@ -9,7 +9,7 @@ import pandas as pd
 import pytest
 
 from arhc import bot
-from arhc.figures import common, fig04, fig05, fig06
+from arhc.figures import common, cost_compute, fig04, fig05
 
 
 def test_ellipse_axes_of_a_rotated_covariance() -> None:
@@ -40,7 +40,8 @@ def test_cost_compute_error_bars_are_three_sigma(tmp_path) -> None:
     ]
     frame = pd.DataFrame(rows)
     frame.to_csv(tmp_path / "legs.csv", index=False)
-    fig = fig06.render(tmp_path / "legs.csv")
+    fig = cost_compute.render(tmp_path / "legs.csv", title="Synthetic")
+    assert fig.get_suptitle() == "Synthetic: mean ± 3σ (coloured), median (black)"
     outbound = fig.axes[0]
     short = frame[(frame.setting == "Short") & (frame.leg == "there")]
     container = outbound.containers[0]  # first setting drawn: Short

@@ -44,8 +44,9 @@ def test_consistent_with_config_paper_values_and_modules() -> None:
     assert set(manifest.TABLES) <= set(paper)
     # a trace figure's run is configured in `figures.<id>`, the only per-figure entries
     assert set(schema["properties"]["figures"]["required"]) == {"dpi", *manifest.figures_of_kind("trace")}
-    for figure in manifest.FIGURES:
-        assert (ROOT / "arhc/figures" / f"{figure}.py").is_file()
+    for figure, spec in manifest.FIGURES.items():
+        module = "cost_compute" if spec.kind == "cost_compute" else figure
+        assert (ROOT / "arhc/figures" / f"{module}.py").is_file()
 
 
 @pytest.mark.parametrize(("kind", "scenario"), [("bot", "nav-fixed"), ("trace", None), ("plot", "nav-fixed")])

@@ -141,4 +141,4 @@ def test_a_figure_is_a_target_of_its_own() -> None:
     assert run.returncode == 0, run.stderr
     block = re.search(r"rule cost_compute_figure:.*?input: ([^\n]+)", run.stdout, re.S).group(1)
     assert "results/aggregate/nav-fixed/legs.csv" in block and "results/runs" not in block
-    assert "arhc/figures/fig06.py" in block
+    assert "arhc/figures/cost_compute.py" in block

@@ -26,12 +26,12 @@ rule cost_compute_figure:
     """Figures 6-8: final trajectory cost vs total compute per setting, outbound and return."""
     input:
         legs=lambda wildcards: f"results/aggregate/{COST_COMPUTE_FIGURES[wildcards.figure].scenario}/legs.csv",
-        code=lambda wildcards: code(f"figures/{wildcards.figure}", "figures/fig06", "figures/common"),
+        code=code("figures/cost_compute", "figures/common"),
     output:
         report("report/figures/{figure}.png", caption="../report/figure.rst", category="Figures"),
     params:
-        module=lambda wildcards: wildcards.figure,
-        options={},
+        module="cost_compute",
+        options=lambda wildcards: {"title": COST_COMPUTE_FIGURES[wildcards.figure].title},
         dpi=config["figures"]["dpi"],
         heading=lambda wildcards: COST_COMPUTE_FIGURES[wildcards.figure].heading,
         caption=lambda wildcards: COST_COMPUTE_FIGURES[wildcards.figure].caption,

@@ -1,8 +1,8 @@
-"""Figure 6: final trajectory cost vs total compute, navigation with fixed-radius obstacles (Sec. V.A.1).
+"""Figures 6-8: final trajectory cost vs total compute of one navigation scenario (Sec. V.A).
 
-Also the drawing of Figures 7 and 8: one panel per leg (outbound, return), one point per
-horizon setting: coloured marker at the mean over seeds, error bars of 3 standard deviations in
-both directions, dark marker at the median (as in the paper).
+One panel per leg (outbound, return), one point per horizon setting: coloured marker at the
+mean over seeds, error bars of 3 standard deviations in both directions, dark marker at the
+median (as in the paper).  The figures differ by scenario and title only (``arhc.manifest``).
 """
 
 from __future__ import annotations
@@ -17,11 +17,23 @@ from matplotlib.figure import Figure
 from arhc.figures.common import SETTING_COLORS
 
 LEG_TITLES = {"there": "outbound", "back": "return"}
-TITLE = "Navigation with fixed-radius obstacles (nav-fixed)"
 
 
-def cost_compute(legs: str | Path, title: str) -> Figure:
-    """Cost vs compute per setting and leg from a legs frame (one scenario)."""
+def render(legs: str | Path, title: str) -> Figure:
+    """Cost vs compute per setting and leg of one scenario.
+
+    Parameters
+    ----------
+    legs : str or Path
+        Legs frame of the scenario (``results/aggregate/<scenario>/legs.csv``).
+    title : str
+        Its title; the figure's title is ``"<title>: mean ± 3σ (coloured), median (black)"``.
+
+    Returns
+    -------
+    Figure
+        One panel per leg present, outbound then return.
+    """
     frame = pd.read_csv(legs)
     legs_present = [leg for leg in LEG_TITLES if leg in set(frame["leg"])]
     if not legs_present:
@@ -45,7 +57,3 @@ def cost_compute(legs: str | Path, title: str) -> Figure:
     axes.flat[0].legend(fontsize=7)
     fig.suptitle(f"{title}: mean ± 3σ (coloured), median (black)", fontsize=10)
     return fig
-
-
-def render(legs: str | Path) -> Figure:
-    return cost_compute(legs, TITLE)
