@@ -82,15 +82,15 @@ def _run(args: argparse.Namespace) -> int:
 def _fig4(out_dir: Path) -> int:
     if out_dir.exists() and not out_dir.is_dir():
         raise OutputError(f"--out {out_dir}: exists and is not a directory; give a folder")
-    outputs = OutputSet({"--out": out_dir / "fig04.csv"})  # the folder is creatable and writable
-    try:
-        from .bot import write_figure4_outputs
+    from .figures.fig04 import write_figure4_outputs
 
-        for path in write_figure4_outputs(out_dir):
-            print(path)
-    except BaseException:
-        outputs.discard()
-        raise
+    paths = (out_dir / "fig04.csv", out_dir / "fig04.png")
+    try:
+        write_figure4_outputs(*paths)
+    except OutputError as error:
+        raise OutputError(f"--out {out_dir}: {error}") from None
+    for path in paths:
+        print(path)
     return 0
 
 

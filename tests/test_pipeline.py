@@ -115,7 +115,7 @@ def test_dag_of_the_full_configuration() -> None:
     assert counts["simulate"] == pairs * config["seeds"]["count"] // config["batch_size"]
     assert counts["trace"] == traced
     assert counts["table"] == 6 and counts["summary_table"] == len(config["scenarios"])
-    assert counts["cost_compute_figure"] == 3 and counts["fig04"] == 1
+    assert counts["fig04"] == 1 and counts["cost_compute_figure"] == 3 and counts["trace_figure"] == 6
     for rule in ("aggregate", "claims", "compare", "report_index"):
         assert counts[rule] >= 1
 
@@ -141,4 +141,4 @@ def test_a_figure_is_a_target_of_its_own() -> None:
     assert run.returncode == 0, run.stderr
     block = re.search(r"rule cost_compute_figure:.*?input: ([^\n]+)", run.stdout, re.S).group(1)
     assert "results/aggregate/nav-fixed/legs.csv" in block and "results/runs" not in block
-    assert "arhc/figures/fig06.py" in block
+    assert "arhc/figures/cost_compute.py" in block

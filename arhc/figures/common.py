@@ -8,7 +8,6 @@ data without simulating anything.
 from __future__ import annotations
 
 import json
-import os
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -24,6 +23,7 @@ from matplotlib.figure import Figure  # noqa: E402
 from matplotlib.patches import Wedge  # noqa: E402
 from numpy.typing import NDArray  # noqa: E402
 
+from arhc.outputs import write_atomic  # noqa: E402
 from arhc.sensors import Camera  # noqa: E402
 
 SETTING_COLORS = {
@@ -121,16 +121,9 @@ def leg_name(result: dict[str, Any], index: int) -> str:
 
 
 def save_figure(fig: Figure, path: str | Path, dpi: int = 150) -> None:
-    """Save as PNG through a temporary file and ``os.replace``; closes the figure."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.stem}.{os.getpid()}.tmp.png")
+    """Save as PNG atomically (``arhc.outputs.write_atomic``); closes the figure."""
     try:
-        fig.savefig(tmp, dpi=dpi, format="png")
-        os.replace(tmp, path)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
+        write_atomic(path, lambda f: fig.savefig(f, dpi=dpi, format="png"))
     finally:
         plt.close(fig)
 

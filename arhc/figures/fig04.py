@@ -2,13 +2,15 @@
 
 A 3 x 3 grid: rows are the information ``eta`` (eqs. 29-31), its velocity and its acceleration;
 columns the D, A and E criteria.  Each panel shows UAV 1 alone and both UAVs, with open
-circles where each UAV is at its closest approach point (CAP).
+circles where each UAV is at its closest approach point (CAP).  :func:`write_figure4_outputs`
+computes the example (:mod:`arhc.bot`) and writes the figure and its data.
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from pathlib import Path
+from typing import IO
 
 import matplotlib
 
@@ -18,7 +20,8 @@ import matplotlib.pyplot as plt  # noqa: E402  (after the backend is chosen)
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from arhc.bot import CASES, CRITERIA, case_cap_times  # noqa: E402
+from arhc.bot import CASES, CRITERIA, bot_example, case_cap_times  # noqa: E402
+from arhc.outputs import OutputSet, text_writer  # noqa: E402
 
 CASE_STYLE = {
     "single": {"color": "tab:blue", "linestyle": "--", "label": "UAV 1 only"},
@@ -70,7 +73,7 @@ def _clip_spikes(ax: plt.Axes, t: np.ndarray, y: np.ndarray) -> None:
 
 def plot_figure4(
     df: pd.DataFrame,
-    path: Path | str,
+    path: Path | str | IO[bytes],
     cap_times: Mapping[str, Sequence[float]] | None = None,
 ) -> None:
     """Draw Figure 4 from the long-form frame of :func:`arhc.bot.bot_example` and save a PNG.
@@ -78,7 +81,7 @@ def plot_figure4(
     Parameters
     ----------
     df : columns ``t, criterion, case, information, velocity, acceleration``.
-    path : output file; written as PNG whatever its suffix.
+    path : output file (or binary file object); written as PNG whatever its suffix.
     cap_times : CAP time(s) [s] per case (one per UAV in the case); ``None`` uses the
         example's defaults (:func:`arhc.bot.case_cap_times`).
     """
@@ -142,3 +145,18 @@ def plot_figure4(
     )
     fig.savefig(path, format="png", dpi=150)
     plt.close(fig)
+
+
+def write_figure4_outputs(csv_path: Path | str, png_path: Path | str) -> None:
+    """Compute the default BOT example and write its data (CSV) and Figure 4 (PNG), together.
+
+    Both paths are checked before the example is computed (``arhc.outputs.OutputSet``); on any
+    failure neither file is written.
+    """
+    outputs = OutputSet({"csv": Path(csv_path), "png": Path(png_path)})
+    try:
+        df = bot_example()
+        outputs.commit({"csv": text_writer(df.to_csv(index=False)), "png": lambda f: plot_figure4(df, f, case_cap_times())})
+    except BaseException:
+        outputs.discard()
+        raise
