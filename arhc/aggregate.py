@@ -31,8 +31,6 @@ RUN_META = ("scenario", "setting", "seed", "params", "legs", "versions")
 KEYS = ["scenario", "setting", "seed", "leg"]
 #: Result weight keys (``params["weights"]``) -> column names of Tables 1, 3 and 5.
 WEIGHT_COLUMNS = {"w_u0": "W_u0", "w_nav0": "W_nav0", "w_goal": "W_goal", "w_safe": "W_safe", "w_info0": "W_info0"}
-#: Scenario behind each weights table (its only one in the manifest).
-WEIGHT_TABLES = {table: TABLES[table].scenarios[0] for table in ("table1", "table3", "table5")}
 #: Columns computed from the paper's numbers rather than transcribed (compute relative to Short).
 DERIVED_COLUMNS = {"table2": ("comp_there_ratio", "comp_back_ratio")}
 CELL_COLUMNS = ["table", "row", "column", "statistic", "value", "paper", "n", "mean", "median", "std", "ci_low", "ci_high"]
@@ -250,6 +248,16 @@ def table6(frame: pd.DataFrame, params: Mapping[str, Mapping[str, Any]], paper: 
     return pd.DataFrame(cells, columns=CELL_COLUMNS)
 
 
+#: How each table is computed from the frames and effective parameters of its scenarios (in
+#: the manifest's order: Table 4 is nav-info, then nav-mahalanobis).
+_BUILDERS: dict[str, Callable[..., pd.DataFrame]] = {
+    **{t: lambda table, frames, params, paper, boot: weights_table(table, params[0], paper) for t in ("table1", "table3", "table5")},
+    "table2": lambda table, frames, params, paper, boot: table2(frames[0], params[0], paper, boot),
+    "table4": lambda table, frames, params, paper, boot: table4(frames[0], frames[1], paper, boot),
+    "table6": lambda table, frames, params, paper, boot: table6(frames[0], params[0], paper, boot),
+}
+
+
 def build_table(
     table: str,
     legs: Mapping[str, str | Path],
@@ -257,30 +265,17 @@ def build_table(
     paper: str | Path | Mapping[str, Any],
     bootstrap: Bootstrap,
 ) -> pd.DataFrame:
-    """Cells of one of Tables 1-6 from the aggregates of the scenarios it needs (by name)."""
+    """Cells of one of Tables 1-6 from the aggregates of its scenarios (``arhc.manifest``), by name."""
+    if table not in _BUILDERS:
+        raise ValueError(f"unknown table {table!r}; choose one of {sorted(_BUILDERS)}")
     reference = _paper_table(paper, table)
-
-    def needs(scenario: str) -> None:
-        if scenario not in legs or scenario not in params:
-            raise ValueError(f"{table} needs the results of scenario {scenario!r}")
-
-    def effective(scenario: str) -> dict[str, dict[str, Any]]:
-        return json.loads(Path(params[scenario]).read_text())
-
-    if table in WEIGHT_TABLES:
-        needs(WEIGHT_TABLES[table])
-        return weights_table(table, effective(WEIGHT_TABLES[table]), reference)
-    if table == "table2":
-        needs("nav-fixed")
-        return table2(read_frame(legs["nav-fixed"]), effective("nav-fixed"), reference, bootstrap)
-    if table == "table4":
-        needs("nav-info")
-        needs("nav-mahalanobis")
-        return table4(read_frame(legs["nav-info"]), read_frame(legs["nav-mahalanobis"]), reference, bootstrap)
-    if table == "table6":
-        needs("intercept")
-        return table6(read_frame(legs["intercept"]), effective("intercept"), reference, bootstrap)
-    raise ValueError(f"unknown table {table!r}; choose one of table1 ... table6")
+    scenarios = TABLES[table].scenarios
+    missing = [s for s in scenarios if s not in legs or s not in params]
+    if missing:
+        raise ValueError(f"{table} needs the results of scenarios {missing}")
+    frames = [read_frame(legs[s]) for s in scenarios]
+    effective = [json.loads(Path(params[s]).read_text()) for s in scenarios]
+    return _BUILDERS[table](table, frames, effective, reference, bootstrap)
 
 
 # -- summaries -------------------------------------------------------------------------------
