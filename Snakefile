@@ -31,6 +31,11 @@ _search_path = "PYTHONPATH"
 os.environ[_search_path] = os.pathsep.join(filter(None, [workflow.basedir, os.environ.get(_search_path)]))
 
 
+# Every output goes below `output_dir`; inputs from the repository (code, paper values) are
+# named by absolute path (`repo()` in common.smk).
+workdir: os.path.join(workflow.basedir, config["output_dir"])
+
+
 include: "workflow/rules/common.smk"
 include: "workflow/rules/simulate.smk"
 include: "workflow/rules/aggregate.smk"

@@ -9,6 +9,8 @@
 
 run_label: "CI check (2 seeds per setting; not a reproduction)"
 
+output_dir: output/ci   # never the repository itself: the committed full-run report stays untouched
+
 seeds:
   first: 0
   count: 2

@@ -5,6 +5,12 @@
 # Title of the report (config/ci.yaml overrides it).
 run_label: "Full reproduction (100 seeds per setting)"
 
+# Folder of everything the pipeline writes (results/, report/, logs/, .snakemake/), relative to
+# the repository.  Only this full configuration writes into the repository itself, where the
+# committed report lives; every other configuration names its own folder (config/ci.yaml:
+# output/ci), so running it never touches the committed report.
+output_dir: "."
+
 # Seeds of every (scenario, setting).  The paper averages 100 runs (Sec. V.A, V.B).  Seed s flies
 # the same forest and the same noise streams in every setting (paired comparison, docs/design.md#forests-and-paired-seeds).
 seeds:

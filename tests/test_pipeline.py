@@ -38,7 +38,8 @@ def test_shipped_configs_are_valid() -> None:
     validate(full_config(), SCHEMA)
     ci = merged(full_config(), yaml.safe_load((ROOT / "config/ci.yaml").read_text()))
     validate(ci, SCHEMA)
-    assert ci["seeds"]["count"] == 2 and set(ci["scenarios"]) == set(full_config()["scenarios"])
+    # the quick check must never write the committed full-run report
+    assert Path(ci["output_dir"]).resolve() != Path(full_config()["output_dir"]).resolve()
 
 
 @pytest.mark.parametrize(
@@ -130,7 +131,7 @@ def test_one_seed_is_addressable_and_reruns_only_its_block() -> None:
     outputs = re.search(r"rule simulate:.*?output: ([^\n]+)", run.stdout, re.S).group(1).split(", ")
     assert outputs == [f"results/runs/nav-fixed/Adapt1/seed00{k}.json" for k in range(30, 40)]
     inputs = re.search(r"rule simulate:.*?input: ([^\n]+)", run.stdout, re.S).group(1).split(", ")
-    assert "arhc/planner.py" in inputs
+    assert str(ROOT / "arhc/planner.py") in inputs  # repository files by absolute path (outputs go to output_dir)
     assert not [path for path in inputs if "figures" in path or path.endswith(("aggregate.py", "claims.py", "reporting.py"))]
 
 

@@ -4,8 +4,8 @@ rule compare:
     """Every table cell against the paper's value and its tolerance; re-runs against batch runs."""
     input:
         tables=expand("report/tables/{table}.csv", table=TABLES),
-        paper=config["paper_values"],
-        tolerances=config["tolerances"],
+        paper=repo(config["paper_values"]),
+        tolerances=repo(config["tolerances"]),
         reruns=[rerun for rerun, _ in RERUNS],
         batch_runs=[batch for _, batch in RERUNS],
         code=code("tolerance", "aggregate"),
@@ -27,7 +27,7 @@ rule claims:
     input:
         legs=aggregate_files(SCENARIOS),
         fig04="results/fig04.csv",
-        paper=config["paper_values"],
+        paper=repo(config["paper_values"]),
         traces=[path for scenario in SCENARIOS for path in trace_files(scenario)],
         trace_results=[path for scenario in SCENARIOS for path in trace_files(scenario, TRACE_RESULT)],
         code=code("claims", "aggregate"),

@@ -11,6 +11,12 @@ from pathlib import Path
 
 from arhc import manifest
 
+
+def repo(path):
+    """A file of the repository (code, paper values), by absolute path: outputs go to `output_dir`."""
+    return str(Path(workflow.basedir) / path)
+
+
 SEED_DIGITS = 4
 BLOCK_DIGITS = SEED_DIGITS - {1: 0, 10: 1, 100: 2}[config["batch_size"]]
 SLOT_DIGITS = SEED_DIGITS - BLOCK_DIGITS
@@ -151,7 +157,7 @@ def table_inputs(wildcards):
     return {
         "legs": [f"results/aggregate/{scenario}/legs.csv" for scenario in needs],
         "params": [f"results/aggregate/{scenario}/params.json" for scenario in needs],
-        "paper": config["paper_values"],
+        "paper": repo(config["paper_values"]),
     }
 
 
@@ -200,12 +206,12 @@ def benchmark_files():
 # `code` trigger only sees the rule's script).  Simulations depend on every module but the
 # pipeline-side ones, so editing a figure, table or claim never re-simulates.
 PIPELINE_MODULES = {"aggregate.py", "claims.py", "tolerance.py", "reporting.py", "bot.py", "manifest.py"}
-SIMULATION_CODE = sorted(str(path) for path in Path("arhc").glob("*.py") if path.name not in PIPELINE_MODULES)
+SIMULATION_CODE = sorted(str(path) for path in Path(repo("arhc")).glob("*.py") if path.name not in PIPELINE_MODULES)
 
 
 def code(*modules):
     """Source files of `arhc` modules, e.g. code("aggregate", "figures/common")."""
-    return [f"arhc/{module}.py" for module in dict.fromkeys(modules)]
+    return [repo(f"arhc/{module}.py") for module in dict.fromkeys(modules)]
 
 
 #: Every file the pipeline makes (inputs of `all`, see the Snakefile).

@@ -4,7 +4,7 @@ description: >-
   every key).  Unknown keys are errors so that a typo cannot silently fall back to a default.
 type: object
 additionalProperties: false
-required: [run_label, seeds, batch_size, scenarios, traces, figures, bootstrap, claims, paper_values, tolerances, assumptions]
+required: [run_label, output_dir, seeds, batch_size, scenarios, traces, figures, bootstrap, claims, paper_values, tolerances, assumptions]
 
 $defs:
   seeds:
@@ -67,6 +67,7 @@ $defs:
 
 properties:
   run_label: {type: string, minLength: 1}
+  output_dir: {type: string, minLength: 1, pattern: "^[^/]"}   # relative to the repository
   seeds: {$ref: "#/$defs/seeds"}
   batch_size:
     enum: [1, 10, 100]
