@@ -140,6 +140,33 @@ def load_trace(path: str | Path) -> dict[str, NDArray[Any]]:
         raise DamagedResult(f"{path}: not a complete trace ({error}); delete it and rerun to re-create it") from None
 
 
+def is_timing(key: str) -> bool:
+    """Keys that measure time on this machine (``comp_s``, ``wall_s``, ``*_cpu_s``): not results."""
+    return key in ("comp_s", "wall_s") or key.endswith("_cpu_s")
+
+
+def differences(old: Any, new: Any, where: str = "", allow_new: bool = False) -> list[str]:
+    """Every difference between two run results (JSON values), timing keys aside.
+
+    ``allow_new`` accepts keys only ``new`` has (results that record more than before).
+    """
+    if isinstance(old, dict) and isinstance(new, dict):
+        out = []
+        for key in sorted(set(old) | set(new)):
+            if is_timing(key) or (allow_new and key not in old):
+                continue
+            if key not in old or key not in new:
+                out.append(f"{where}.{key}: only in the {'new' if key in new else 'old'} result".lstrip("."))
+            else:
+                out += differences(old[key], new[key], f"{where}.{key}", allow_new)
+        return out
+    if isinstance(old, list) and isinstance(new, list):
+        if len(old) != len(new):
+            return [f"{where}: lengths {len(old)} and {len(new)}".lstrip(".")]
+        return [d for i, (a, b) in enumerate(zip(old, new)) for d in differences(a, b, f"{where}[{i}]", allow_new)]
+    return [] if old == new else [f"{where}: {old!r} != {new!r}".lstrip(".")]
+
+
 def load_runs(paths: Iterable[str | Path]) -> list[dict[str, Any]]:
     """Every run result of ``paths``, each checked (:func:`load_run`)."""
     return [load_run(path) for path in paths]

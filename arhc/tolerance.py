@@ -28,15 +28,13 @@ import pandas as pd
 import yaml
 
 from arhc.aggregate import DERIVED_COLUMNS, read_frame
-from arhc.results import load_run
+from arhc.results import differences, load_run
 
 KINDS = ("exact", "relative", "absolute", "factor", "not_compared", "deviates")
 #: Kinds that carry no pass/fail verdict, and the kinds whose `cells` is a plain list of rows.
 UNCHECKED = ("not_compared", "deviates")
 LIST_KINDS = ("exact", *UNCHECKED)
 EXACT_RTOL = 1e-9
-#: Result keys that measure time on this machine, excluded from the re-run comparison.
-TIMING_KEYS = frozenset({"wall_s", "comp_s"})
 
 
 @dataclass(frozen=True)
@@ -164,35 +162,12 @@ def failing_cells(compared: pd.DataFrame) -> list[str]:
 
 
 # -- re-runs ---------------------------------------------------------------------------------
-def first_difference(a: Any, b: Any, path: str = "", ignore: frozenset[str] = TIMING_KEYS) -> str | None:
-    """Path of the first difference between two JSON objects (keys in ``ignore`` skipped), or None."""
-    if isinstance(a, dict) and isinstance(b, dict):
-        for key in sorted(set(a) | set(b)):
-            if key in ignore:
-                continue
-            if key not in a or key not in b:
-                return f"{path}.{key}".lstrip(".") + " (missing on one side)"
-            found = first_difference(a[key], b[key], f"{path}.{key}", ignore)
-            if found:
-                return found
-        return None
-    if isinstance(a, list) and isinstance(b, list):
-        if len(a) != len(b):
-            return f"{path} (lengths {len(a)} and {len(b)})".lstrip(".")
-        for i, (x, y) in enumerate(zip(a, b)):
-            found = first_difference(x, y, f"{path}[{i}]", ignore)
-            if found:
-                return found
-        return None
-    return None if a == b else f"{path}: {a!r} != {b!r}".lstrip(".")
-
-
 def compare_reruns(pairs: Iterable[tuple[str | Path, str | Path]]) -> pd.DataFrame:
     """Each trace re-run against the batch result of the same seed: identical apart from timings?"""
     rows = []
     for rerun, batch in pairs:
-        difference = first_difference(load_run(rerun), load_run(batch))
-        rows.append({"rerun": str(rerun), "batch": str(batch), "identical": difference is None, "difference": difference or ""})
+        found = differences(load_run(batch), load_run(rerun))
+        rows.append({"rerun": str(rerun), "batch": str(batch), "identical": not found, "difference": found[0] if found else ""})
     return pd.DataFrame(rows, columns=["rerun", "batch", "identical", "difference"])
 
 

@@ -19,10 +19,10 @@ import subprocess
 import sys
 import tempfile
 from pathlib import Path
-from typing import Any
 
 ROOT = Path(__file__).resolve().parent.parent
-TIMING_KEYS = {"comp_s", "wall_s"}
+sys.path.insert(0, str(ROOT))
+from arhc.results import differences  # noqa: E402
 
 RUNNER = r"""
 import json, sys
@@ -41,30 +41,6 @@ for scenario in json.loads(sys.argv[3]):
 """
 
 SCENARIOS = ["nav-fixed", "nav-mahalanobis", "nav-info", "exploration", "intercept", "standoff"]
-
-
-def is_timing(key: str) -> bool:
-    return key in TIMING_KEYS or key.endswith("_cpu_s")
-
-
-def differences(old: Any, new: Any, where: str, allow_new: bool) -> list[str]:
-    """Human-readable differences between two JSON values (timing keys ignored)."""
-    if isinstance(old, dict) and isinstance(new, dict):
-        out = []
-        for key in sorted(set(old) | set(new)):
-            if is_timing(key):
-                continue
-            if key not in new:
-                out.append(f"{where}.{key}: removed")
-            elif key not in old:
-                if not allow_new:
-                    out.append(f"{where}.{key}: added")
-            else:
-                out += differences(old[key], new[key], f"{where}.{key}", allow_new)
-        return out
-    if isinstance(old, list) and isinstance(new, list) and len(old) == len(new):
-        return [d for i, (a, b) in enumerate(zip(old, new)) for d in differences(a, b, f"{where}[{i}]", allow_new)]
-    return [] if old == new else [f"{where}: {old!r} -> {new!r}"]
 
 
 def run_tree(tree: Path, out: Path, scenarios: list[str], seeds: list[int]) -> None:
@@ -94,7 +70,7 @@ def main() -> int:
         for old_path in old_files:
             new_path = Path(scratch) / "new" / old_path.name
             found = differences(json.loads(old_path.read_text()), json.loads(new_path.read_text()), old_path.stem,
-                                args.allow_new_keys)
+                                allow_new=args.allow_new_keys)
             failures += bool(found)
             for line in found[:10]:
                 print(line)
