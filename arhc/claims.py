@@ -212,20 +212,25 @@ class Order:
 
 
 @dataclass(frozen=True)
-class LegOrder:
-    """``metric`` on leg ``lower`` < on leg ``higher`` for each setting, paired by seed."""
+class PairedLess:
+    """``lower < higher`` for each setting, paired by seed; each side is a ``(leg, metric)``.
+
+    Two legs of one metric (the return horizon longer than the outbound one) or two metrics of
+    one leg (the final error below the initial one).
+    """
 
     scenario: str
-    metric: str
     settings: tuple[str, ...]
-    lower: str
-    higher: str
+    lower: tuple[str, str]
+    higher: tuple[str, str]
 
     def tests(self, ev: Evidence, th: Mapping[str, float]) -> list[Test]:
+        (low_leg, low_metric), (high_leg, high_metric) = self.lower, self.higher
+        label = f"{low_metric} {low_leg} < {high_metric} {high_leg}" if low_metric != high_metric else f"{low_metric} {low_leg} < {high_leg}"
         return [
             Test(
-                f"{self.scenario} {setting}: {self.metric} {self.lower} < {self.higher} (mean difference)",
-                _matrix(ev.paired([(self.scenario, setting, self.lower, self.metric), (self.scenario, setting, self.higher, self.metric)])),
+                f"{self.scenario} {setting}: {label} (mean difference)",
+                _matrix(ev.paired([(self.scenario, setting, low_leg, low_metric), (self.scenario, setting, high_leg, high_metric)])),
                 _difference_of_means,
                 Hypothesis(upper=0.0),
             )
@@ -342,28 +347,6 @@ class Threshold:
                 _median if self.statistic == "median" else _mean,
                 hypothesis,
             )
-        ]
-
-
-@dataclass(frozen=True)
-class WithinRun:
-    """``after < before`` (two run metrics) for each setting, paired within runs."""
-
-    scenario: str
-    leg: str
-    settings: tuple[str, ...]
-    before: str
-    after: str
-
-    def tests(self, ev: Evidence, th: Mapping[str, float]) -> list[Test]:
-        return [
-            Test(
-                f"{self.scenario} {setting}: {self.after} - {self.before} (mean)",
-                _matrix(ev.paired([(self.scenario, setting, self.leg, self.after), (self.scenario, setting, self.leg, self.before)])),
-                _difference_of_means,
-                Hypothesis(upper=0.0),
-            )
-            for setting in self.settings
         ]
 
 
@@ -512,7 +495,7 @@ CLAIMS: tuple[Claim, ...] = (
         "adaptive-horizon-longer-on-return",
         "The adaptive planning horizon is short outbound (new, uncertain trees) and longer on the return leg.",
         "Sec. V.A.1, Fig. 5",
-        LegOrder("nav-fixed", "mean_horizon_s", ("Adapt1", "Adapt2", "Adapt3"), "there", "back"),
+        PairedLess("nav-fixed", ("Adapt1", "Adapt2", "Adapt3"), ("there", "mean_horizon_s"), ("back", "mean_horizon_s")),
     ),
     Claim(
         "mahalanobis-outliers-skew",
@@ -530,7 +513,7 @@ CLAIMS: tuple[Claim, ...] = (
         "exploration-error-decreases",
         "Exploration reduces the error of the landmark position estimates.",
         "Sec. V.B, Fig. 10",
-        WithinRun("exploration", "explore", FOREST_SETTINGS, "initial_mean_error_m", "final_mean_error_m"),
+        PairedLess("exploration", FOREST_SETTINGS, ("explore", "final_mean_error_m"), ("explore", "initial_mean_error_m")),
     ),
     Claim(
         "exploration-info-cost-non-monotone",
