@@ -1,13 +1,13 @@
-"""Reproduction pipeline of Frew, Langelaan & Joo, "Adaptive Planning Horizon Based on Information
-Velocity for Vision-Based Navigation" (Sec. V: Tables 1-6, Figures 4-13).
+# Reproduction pipeline of Frew, Langelaan & Joo, "Adaptive Planning Horizon Based on Information
+# Velocity for Vision-Based Navigation" (Sec. V: Tables 1-6, Figures 4-13).
+#
+#     snakemake --profile workflow/profiles/default                          # full (config/config.yaml)
+#     snakemake --profile workflow/profiles/default --configfile config/ci.yaml   # quick check
+#     snakemake --profile workflow/profiles/default check                    # compare with the paper
+#
+# Targets and keys: config/README.md.  The rules are in workflow/rules/*.smk, the thin scripts in
+# workflow/scripts/, all computation in the `arhc` package.
 
-    snakemake --profile workflow/profiles/default                          # full (config/config.yaml)
-    snakemake --profile workflow/profiles/default --configfile config/ci.yaml   # quick check
-    snakemake --profile workflow/profiles/default check                    # compare with the paper
-
-Targets and keys: config/README.md.  The rules are in workflow/rules/*.smk, the thin scripts in
-workflow/scripts/, all computation in the `arhc` package.
-"""
 
 import os
 

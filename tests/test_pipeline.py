@@ -99,6 +99,13 @@ def test_lint_is_clean() -> None:
     assert "Congratulations, your workflow is in a good condition!" in run.stdout + run.stderr
 
 
+@pytest.mark.slow
+def test_workflow_is_snakefmt_formatted() -> None:
+    run = subprocess.run([str(Path(sys.executable).with_name("snakefmt")), "--check", "."], capture_output=True, text=True,
+                         timeout=120, cwd=ROOT)
+    assert run.returncode == 0, run.stdout + run.stderr
+
+
 def job_counts(output: str) -> dict[str, int]:
     table = output.split("Job stats:")[1].split("total")[0]
     return {m.group(1): int(m.group(2)) for m in re.finditer(r"^(\w+)\s+(\d+)$", table, re.M)}

@@ -9,11 +9,11 @@ rule aggregate:
     output:
         legs="results/aggregate/{scenario}/legs.csv",
         params="results/aggregate/{scenario}/params.json",
-    conda:
-        CONDA_ENV
     log:
         "logs/aggregate/{scenario}.log",
     benchmark:
         "results/benchmarks/aggregate/{scenario}.tsv"
+    conda:
+        CONDA_ENV
     script:
         "../scripts/aggregate.py"

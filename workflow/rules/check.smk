@@ -1,5 +1,6 @@
 # Comparison with the paper: tolerances of the tables, reproducibility of re-runs, claims.
 
+
 rule compare:
     """Every table cell against the paper's value and its tolerance; re-runs against batch runs."""
     input:
@@ -12,12 +13,12 @@ rule compare:
     output:
         cells="results/compare/cells.csv",
         reruns="results/compare/reruns.csv",
-    conda:
-        CONDA_ENV
     log:
         "logs/compare.log",
     benchmark:
         "results/benchmarks/compare.tsv"
+    conda:
+        CONDA_ENV
     script:
         "../scripts/compare.py"
 
@@ -33,15 +34,15 @@ rule claims:
         code=code("claims", "aggregate"),
     output:
         report("results/claims.csv", caption="../report/claims.rst", category="Claims"),
-    params:
-        bootstrap=config["bootstrap"],
-        thresholds=config["claims"],
-    conda:
-        CONDA_ENV
     log:
         "logs/claims.log",
     benchmark:
         "results/benchmarks/claims.tsv"
+    conda:
+        CONDA_ENV
+    params:
+        bootstrap=config["bootstrap"],
+        thresholds=config["claims"],
     script:
         "../scripts/claims.py"
 
@@ -54,9 +55,9 @@ rule check:
         code=code("tolerance"),
     output:
         "results/check.txt",
-    conda:
-        CONDA_ENV
     log:
         "logs/check.log",
+    conda:
+        CONDA_ENV
     script:
         "../scripts/check.py"

@@ -104,13 +104,17 @@ def _check_config():
                 f"batch_size ({batch}); a simulation job runs one block of {batch} consecutive seeds"
             )
         if seeds["first"] + seeds["count"] > 10**SEED_DIGITS:
-            raise ValueError(f"config {key}: seeds must stay below {10**SEED_DIGITS} (file names have {SEED_DIGITS} digits)")
+            raise ValueError(
+                f"config {key}: seeds must stay below {10**SEED_DIGITS} (file names have {SEED_DIGITS} digits)"
+            )
     for scenario, traced in config["traces"].items():
         if scenario not in SCENARIOS:
             raise ValueError(f"config traces.{scenario}: scenario {scenario!r} is not in `scenarios`")
         for setting in traced["settings"]:
             if setting not in settings_of(scenario):
-                raise ValueError(f"config traces.{scenario}.settings: {setting!r} is not a setting of scenarios.{scenario}")
+                raise ValueError(
+                    f"config traces.{scenario}.settings: {setting!r} is not a setting of scenarios.{scenario}"
+                )
         for seed in traced["seeds"]:
             if seed not in scenario_seeds(scenario):
                 raise ValueError(f"config traces.{scenario}.seeds: seed {seed} is not simulated for {scenario!r}")

@@ -2,6 +2,7 @@
 # restyling never re-simulates.  Every figure's caption comes from the manifest through the
 # `heading` and `caption` params of ../report/figure.rst.
 
+
 rule fig04:
     """Figure 4: information, its velocity and acceleration in the bearings-only example."""
     input:
@@ -9,15 +10,15 @@ rule fig04:
     output:
         png=report("report/figures/fig04.png", caption="../report/figure.rst", category="Figures"),
         csv="results/fig04.csv",
-    params:
-        heading=manifest.FIGURES["fig04"].heading,
-        caption=manifest.FIGURES["fig04"].caption,
-    conda:
-        CONDA_ENV
     log:
         "logs/figures/fig04.log",
     benchmark:
         "results/benchmarks/figures/fig04.tsv"
+    conda:
+        CONDA_ENV
+    params:
+        heading=manifest.FIGURES["fig04"].heading,
+        caption=manifest.FIGURES["fig04"].caption,
     script:
         "../scripts/fig04.py"
 
@@ -29,20 +30,20 @@ rule cost_compute_figure:
         code=code("figures/cost_compute", "figures/common"),
     output:
         report("report/figures/{figure}.png", caption="../report/figure.rst", category="Figures"),
+    log:
+        "logs/figures/{figure}.log",
+    benchmark:
+        "results/benchmarks/figures/{figure}.tsv"
+    wildcard_constraints:
+        figure=one_of(COST_COMPUTE_FIGURES),
+    conda:
+        CONDA_ENV
     params:
         module="cost_compute",
         options=lambda wildcards: {"title": COST_COMPUTE_FIGURES[wildcards.figure].title},
         dpi=config["figures"]["dpi"],
         heading=lambda wildcards: COST_COMPUTE_FIGURES[wildcards.figure].heading,
         caption=lambda wildcards: COST_COMPUTE_FIGURES[wildcards.figure].caption,
-    wildcard_constraints:
-        figure=one_of(COST_COMPUTE_FIGURES),
-    conda:
-        CONDA_ENV
-    log:
-        "logs/figures/{figure}.log",
-    benchmark:
-        "results/benchmarks/figures/{figure}.tsv"
     script:
         "../scripts/figure.py"
 
@@ -55,20 +56,20 @@ rule trace_figure:
         code=lambda wildcards: code(f"figures/{wildcards.figure}", "figures/common"),
     output:
         report("report/figures/{figure}.png", caption="../report/figure.rst", category="Figures"),
+    log:
+        "logs/figures/{figure}.log",
+    benchmark:
+        "results/benchmarks/figures/{figure}.tsv"
+    wildcard_constraints:
+        figure=one_of(TRACE_FIGURES),
+    conda:
+        CONDA_ENV
     params:
         module=lambda wildcards: wildcards.figure,
         options=lambda wildcards: figure_options(wildcards.figure),
         dpi=config["figures"]["dpi"],
         heading=lambda wildcards: TRACE_FIGURES[wildcards.figure].heading,
         caption=lambda wildcards: TRACE_FIGURES[wildcards.figure].caption,
-    wildcard_constraints:
-        figure=one_of(TRACE_FIGURES),
-    conda:
-        CONDA_ENV
-    log:
-        "logs/figures/{figure}.log",
-    benchmark:
-        "results/benchmarks/figures/{figure}.tsv"
     script:
         "../scripts/figure.py"
 

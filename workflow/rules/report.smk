@@ -14,12 +14,12 @@ rule report_index:
         code=code("reporting", "manifest"),
     output:
         "report/index.md",
+    log:
+        "logs/report.log",
+    conda:
+        CONDA_ENV
     params:
         config=config,
         benchmarks=benchmark_files(),
-    conda:
-        CONDA_ENV
-    log:
-        "logs/report.log",
     script:
         "../scripts/report.py"

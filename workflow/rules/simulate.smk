@@ -9,14 +9,14 @@ rule scenario_params:
     """
     output:
         "results/params/{scenario}.yaml",
-    params:
-        overrides=lambda wildcards: config["scenarios"][wildcards.scenario]["params"],
-    conda:
-        CONDA_ENV
     log:
         "logs/params/{scenario}.log",
     benchmark:
         "results/benchmarks/params/{scenario}.tsv"
+    conda:
+        CONDA_ENV
+    params:
+        overrides=lambda wildcards: config["scenarios"][wildcards.scenario]["params"],
     script:
         "../scripts/scenario_params.py"
 
@@ -27,18 +27,18 @@ rule simulate:
         code=SIMULATION_CODE,
     output:
         expand("results/runs/{{scenario}}/{{setting}}/seed{{block}}{slot}.json", slot=SLOTS),
-    params:
-        overrides=lambda wildcards: config["scenarios"][wildcards.scenario]["params"],
-        seeds=lambda wildcards: block_seeds(wildcards.block),
-    conda:
-        CONDA_ENV
     log:
         "logs/simulate/{scenario}/{setting}/block{block}.log",
     benchmark:
         "results/benchmarks/simulate/{scenario}/{setting}/block{block}.tsv"
+    conda:
+        CONDA_ENV
     threads: 1
     resources:
         runtime=lambda wildcards: 2 * config["batch_size"] + 5,
+    params:
+        overrides=lambda wildcards: config["scenarios"][wildcards.scenario]["params"],
+        seeds=lambda wildcards: block_seeds(wildcards.block),
     script:
         "../scripts/simulate.py"
 
@@ -50,16 +50,16 @@ rule trace:
     output:
         trace=TRACE,
         result=TRACE_RESULT,
-    params:
-        overrides=lambda wildcards: config["scenarios"][wildcards.scenario]["params"],
-    conda:
-        CONDA_ENV
     log:
         "logs/trace/{scenario}/{setting}/seed{seed}.log",
     benchmark:
         "results/benchmarks/trace/{scenario}/{setting}/seed{seed}.tsv"
+    conda:
+        CONDA_ENV
     threads: 1
     resources:
         runtime=10,
+    params:
+        overrides=lambda wildcards: config["scenarios"][wildcards.scenario]["params"],
     script:
         "../scripts/trace.py"

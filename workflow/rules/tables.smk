@@ -1,5 +1,6 @@
 # Tables 1-6 of the paper (arhc/manifest.py) beside its values, and a summary of every scenario's runs.
 
+
 rule table:
     """One of Tables 1-6: regenerated cells (mean, median, 95% CI) beside the paper's values."""
     input:
@@ -8,18 +9,18 @@ rule table:
     output:
         csv=report("report/tables/{table}.csv", caption="../report/table.rst", category="Tables"),
         md="report/tables/{table}.md",
-    params:
-        scenarios=table_scenarios,
-        bootstrap=config["bootstrap"],
-        heading=lambda wildcards: manifest.TABLES[wildcards.table].heading,
-    wildcard_constraints:
-        table=one_of(manifest.TABLES),
-    conda:
-        CONDA_ENV
     log:
         "logs/tables/{table}.log",
     benchmark:
         "results/benchmarks/tables/{table}.tsv"
+    wildcard_constraints:
+        table=one_of(manifest.TABLES),
+    conda:
+        CONDA_ENV
+    params:
+        scenarios=table_scenarios,
+        bootstrap=config["bootstrap"],
+        heading=lambda wildcards: manifest.TABLES[wildcards.table].heading,
     script:
         "../scripts/table.py"
 
@@ -32,14 +33,14 @@ rule summary_table:
     output:
         csv=report("report/tables/summary-{scenario}.csv", caption="../report/summary.rst", category="Tables"),
         md="report/tables/summary-{scenario}.md",
-    params:
-        bootstrap=config["bootstrap"],
-    conda:
-        CONDA_ENV
     log:
         "logs/tables/summary-{scenario}.log",
     benchmark:
         "results/benchmarks/tables/summary-{scenario}.tsv"
+    conda:
+        CONDA_ENV
+    params:
+        bootstrap=config["bootstrap"],
     script:
         "../scripts/summary_table.py"
 
