@@ -22,6 +22,7 @@ import pandas as pd
 import yaml
 from numpy.typing import ArrayLike, NDArray
 
+from arhc.bounds import there_and_back_bounds
 from arhc.manifest import TABLES
 from arhc.outputs import write_text
 
@@ -33,7 +34,10 @@ KEYS = ["scenario", "setting", "seed", "leg"]
 WEIGHT_COLUMNS = {"w_u0": "W_u0", "w_nav0": "W_nav0", "w_goal": "W_goal", "w_safe": "W_safe", "w_info0": "W_info0"}
 #: Columns computed from the paper's numbers rather than transcribed (compute relative to Short).
 DERIVED_COLUMNS = {"table2": ("comp_there_ratio", "comp_back_ratio")}
-CELL_COLUMNS = ["table", "row", "column", "statistic", "value", "paper", "n", "mean", "median", "std", "ci_low", "ci_high"]
+CELL_COLUMNS = [
+    "table", "row", "column", "statistic", "value", "paper", "n", "mean", "median", "std", "ci_low", "ci_high",
+    "p025", "p975", "lower_bound",
+]  # fmt: skip
 
 
 # -- bootstrap -------------------------------------------------------------------------------
@@ -157,8 +161,16 @@ def _cell(table: str, row: str, column: str, statistic: str, paper: float, value
         std=float(np.std(finite, ddof=1)) if len(finite) > 1 else math.nan,
         ci_low=low,
         ci_high=high,
+        # the spread of single runs, for comparing a paper value that is one run (Table 6)
+        p025=float(np.percentile(finite, 2.5)) if len(finite) else math.nan,
+        p975=float(np.percentile(finite, 97.5)) if len(finite) else math.nan,
     )
     return cell
+
+
+def _bounded(cell: dict[str, Any], bound: float) -> dict[str, Any]:
+    """``cell`` with the physical lower bound of its value (``arhc.bounds``)."""
+    return {**cell, "lower_bound": bound}
 
 
 def _paper_table(paper: str | Path | Mapping[str, Any], table: str) -> Mapping[str, Mapping[str, float]]:
@@ -195,10 +207,12 @@ def table2(frame: pd.DataFrame, params: Mapping[str, Mapping[str, Any]], paper: 
     cells = []
     for row in _rows(frame["setting"], paper, "table2"):
         preset = params[row]["horizon"]
+        bounds = there_and_back_bounds(params[row])
         for column in ("w1", "w2", "w3"):
             cells.append(_parameter_cell("table2", row, column, "preset", paper[row][column], preset[column]))
         for leg in ("there", "back"):
-            cells.append(_cell("table2", row, f"cost_{leg}", "mean", paper[row][f"cost_{leg}"], metric_values(frame, row, leg, "cost"), boot))
+            cost = _cell("table2", row, f"cost_{leg}", "mean", paper[row][f"cost_{leg}"], metric_values(frame, row, leg, "cost"), boot)
+            cells.append(_bounded(cost, bounds[leg]))
             cells.append(_cell("table2", row, f"comp_{leg}", "mean", paper[row][f"comp_{leg}"], metric_values(frame, row, leg, "comp_s"), boot))
     if "Short" in set(frame["setting"]):
         for row in _rows(frame["setting"], paper, "table2"):
@@ -224,15 +238,23 @@ def table2(frame: pd.DataFrame, params: Mapping[str, Mapping[str, Any]], paper: 
     return pd.DataFrame(cells, columns=CELL_COLUMNS)
 
 
-def table4(with_info: pd.DataFrame, without_info: pd.DataFrame, paper: Mapping[str, Any], boot: Bootstrap) -> pd.DataFrame:
+def table4(
+    with_info: pd.DataFrame,
+    without_info: pd.DataFrame,
+    params: Mapping[str, Mapping[str, Any]],
+    paper: Mapping[str, Any],
+    boot: Bootstrap,
+) -> pd.DataFrame:
     """Table 4: mean navigation + control cost with (nav-info) and without (nav-mahalanobis) info cost."""
     settings = [s for s in with_info["setting"].unique() if s in set(without_info["setting"])]
     cells = []
     for row in _rows(settings, paper, "table4"):
+        bounds = there_and_back_bounds(params[row])
         for label, frame in (("with_info", with_info), ("without_info", without_info)):
             for leg in ("there", "back"):
                 column = f"{label}_{leg}"
-                cells.append(_cell("table4", row, column, "mean", paper[row][column], metric_values(frame, row, leg, "cost"), boot))
+                cost = _cell("table4", row, column, "mean", paper[row][column], metric_values(frame, row, leg, "cost"), boot)
+                cells.append(_bounded(cost, bounds[leg]))
     return pd.DataFrame(cells, columns=CELL_COLUMNS)
 
 
@@ -253,7 +275,7 @@ def table6(frame: pd.DataFrame, params: Mapping[str, Mapping[str, Any]], paper: 
 _BUILDERS: dict[str, Callable[..., pd.DataFrame]] = {
     **{t: lambda table, frames, params, paper, boot: weights_table(table, params[0], paper) for t in ("table1", "table3", "table5")},
     "table2": lambda table, frames, params, paper, boot: table2(frames[0], params[0], paper, boot),
-    "table4": lambda table, frames, params, paper, boot: table4(frames[0], frames[1], paper, boot),
+    "table4": lambda table, frames, params, paper, boot: table4(frames[0], frames[1], params[0], paper, boot),
     "table6": lambda table, frames, params, paper, boot: table6(frames[0], params[0], paper, boot),
 }
 

@@ -218,7 +218,8 @@ def closed_loop(build: Callable[..., tuple[LoopConfig, GroundTruth]], metrics: M
         config, truth = build(p, setting, rngs)
         loop = ClosedLoop(config, truth, rngs, record=record)
         legs = loop.run()
-        fields = {"params": {**p, "weights": asdict(config.weights), "horizon": asdict(config.setting)}, "legs": legs}
+        vehicle = {"speed_mps": config.speed, "dt_s": config.dt}
+        fields = {"params": {**p, "weights": asdict(config.weights), "horizon": asdict(config.setting), "vehicle": vehicle}, "legs": legs}
         return {**fields, **metrics(loop, truth, legs)}, (loop.trace() if record else {})
 
     return simulate

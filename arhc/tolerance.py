@@ -1,19 +1,27 @@
 """Regenerated tables against the paper's values within per-cell tolerances; re-runs against batch runs.
 
 A cell is named ``table.row.column`` (e.g. ``table2.Adapt1.cost_there``).  The tolerance file
-(config/tolerances.yaml) gives every compared cell a kind, a tolerance and a reason:
+(config/tolerances.yaml) gives every compared cell a kind, a tolerance and a reason that states
+the principle (never our result):
 
 * ``exact``: ``|ours - paper| <= 1e-9 * max(|paper|, 1)`` (inputs of the reproduction),
+* ``mc_error``: ``|ours - paper| <= k * sqrt(2) * s / sqrt(n)``: the two ``n``-run means differ
+  by less than ``k`` standard errors of their difference, the per-run spread ``s`` measured on
+  our runs (the paper states none) and ``k`` the tolerance,
+* ``single_run``: the paper's value (one run) lies within our per-seed 2.5-97.5 % range,
 * ``relative``: ``|ours - paper| <= tol * |paper|``,
 * ``absolute``: ``|ours - paper| <= tol``,
 * ``factor``: ``max(ours / paper, paper / ours) <= tol`` with both positive,
-* ``not_compared``: listed with its reason, never fails (e.g. Matlab seconds),
-* ``deviates``: a cell this reproduction does *not* reproduce; listed in the report as a
-  deviation with ours beside the paper's value and the reason, never fails.  Only results
-  examined on a full run go here: the reason states the measured numbers and why.
+* ``not_compared``: not comparable with the paper (e.g. Matlab seconds); the reason says why,
+* ``deviates``: a cell this reproduction does *not* reproduce; reported as a deviation with
+  the reason (which names the test it fails).
 
-A cell with a paper value but no tolerance, or a tolerance naming a cell the paper does not
-have, is an error: nothing passes by omission.  A cell without a regenerated value fails.
+A ``not_compared`` or ``deviates`` cell is still bounded: it must stay inside its regression
+band (``config/regression_bands.yaml``, made by :func:`regression_bands` from the committed
+full run), so a change that moves it fails the check until a commit moves the band.  A cell
+with a physical lower bound (``lower_bound``, e.g. the straight-line cost of a leg) fails below
+it whatever its tolerance.  A cell with a paper value but no tolerance, or a tolerance naming a
+cell the paper does not have, is an error; a cell without a regenerated value fails.
 """
 
 from __future__ import annotations
@@ -28,13 +36,18 @@ import pandas as pd
 import yaml
 
 from arhc.aggregate import DERIVED_COLUMNS, read_frame
+from arhc.outputs import write_text
 from arhc.results import differences, load_run
 
-KINDS = ("exact", "relative", "absolute", "factor", "not_compared", "deviates")
-#: Kinds that carry no pass/fail verdict, and the kinds whose `cells` is a plain list of rows.
-UNCHECKED = ("not_compared", "deviates")
-LIST_KINDS = ("exact", *UNCHECKED)
+KINDS = ("exact", "mc_error", "single_run", "relative", "absolute", "factor", "not_compared", "deviates")
+#: Kinds judged by their regression band instead of the paper, and the kinds whose `cells` is a
+#: plain list of rows.
+BANDED = ("not_compared", "deviates")
+LIST_KINDS = ("exact", "single_run", *BANDED)
 EXACT_RTOL = 1e-9
+#: Regression band of a timing cell (CPU seconds, their ratios): a factor, since such cells move
+#: with the machine and its load as well as with the code.
+TIMING_BAND_FACTOR = 1.5
 
 
 @dataclass(frozen=True)
@@ -43,14 +56,24 @@ class Tolerance:
     tol: float
     reason: str
 
-    def within(self, ours: float, paper: float) -> bool | None:
-        """Whether ``ours`` is within tolerance of ``paper`` (None when not compared)."""
-        if self.kind in UNCHECKED:
-            return None
-        if ours is None or math.isnan(ours):
+    def within(self, cell: Mapping[str, Any], band: tuple[float, float] | None = None) -> bool:
+        """Whether the regenerated ``cell`` (``value``, ``paper``, ``std``, ``n``, ``p025``, ``p975``) passes.
+
+        A banded kind passes inside ``band``; every kind fails below the cell's ``lower_bound``.
+        """
+        ours, paper = _number(cell.get("value")), _number(cell.get("paper"))
+        if math.isnan(ours) or ours < _number(cell.get("lower_bound"), -math.inf):
             return False
+        if self.kind in BANDED:
+            if band is None:
+                raise ValueError(f"{self.kind} cell without a regression band (run `python -m arhc.tolerance bands`)")
+            return band[0] <= ours <= band[1]
         if self.kind == "exact":
             return abs(ours - paper) <= EXACT_RTOL * max(abs(paper), 1.0)
+        if self.kind == "mc_error":
+            return abs(ours - paper) <= self.tol * math.sqrt(2.0) * _number(cell.get("std")) / math.sqrt(_number(cell.get("n")))
+        if self.kind == "single_run":
+            return _number(cell.get("p025")) <= paper <= _number(cell.get("p975"))
         if self.kind == "relative":
             return abs(ours - paper) <= self.tol * abs(paper)
         if self.kind == "absolute":
@@ -58,6 +81,10 @@ class Tolerance:
         if ours <= 0 or paper <= 0:
             return False
         return max(ours / paper, paper / ours) <= self.tol
+
+
+def _number(value: Any, missing: float = math.nan) -> float:
+    return missing if value is None or pd.isna(value) else float(value)
 
 
 def cell_name(table: str, row: str, column: str) -> str:
@@ -76,6 +103,8 @@ def load_tolerances(tolerances: str | Path | Mapping[str, Any], paper: str | Pat
     }
     out: dict[str, Tolerance] = {}
     for table, columns in spec.items():
+        if table.startswith("_"):  # shared text for YAML anchors (e.g. `_principles`)
+            continue
         for column, entries in columns.items():
             # one entry, or a list of entries for different rows of the column
             for entry in entries if isinstance(entries, list) else [entries]:
@@ -117,8 +146,10 @@ def _load(source: str | Path | Mapping[str, Any]) -> Mapping[str, Any]:
     return yaml.safe_load(Path(source).read_text()) if isinstance(source, (str, Path)) else source
 
 
-def compare_cells(cells: pd.DataFrame, tolerances: Mapping[str, Tolerance]) -> pd.DataFrame:
-    """Each cell with its tolerance and ``passed`` (True / False, NA when not compared)."""
+def compare_cells(
+    cells: pd.DataFrame, tolerances: Mapping[str, Tolerance], bands: Mapping[str, tuple[float, float]]
+) -> pd.DataFrame:
+    """Each cell with its tolerance, its regression band (banded kinds) and ``passed``."""
     rows = []
     for cell in cells.to_dict("records"):
         if cell["paper"] is None or pd.isna(cell["paper"]):
@@ -127,38 +158,83 @@ def compare_cells(cells: pd.DataFrame, tolerances: Mapping[str, Tolerance]) -> p
         if name not in tolerances:
             raise ValueError(f"cell {name} has a paper value but no tolerance in the tolerances file")
         tol = tolerances[name]
-        ours = float(cell["value"]) if not pd.isna(cell["value"]) else math.nan
+        band = bands.get(name)
+        try:
+            passed = tol.within(cell, band)
+        except ValueError as error:
+            raise ValueError(f"cell {name}: {error}") from None
         rows.append(
             {
                 "cell": name,
-                "ours": ours,
+                "ours": _number(cell["value"]),
                 "paper": float(cell["paper"]),
                 "ci_low": cell.get("ci_low"),
                 "ci_high": cell.get("ci_high"),
                 "kind": tol.kind,
                 "tol": tol.tol,
-                "passed": tol.within(ours, float(cell["paper"])),
+                "band_low": band[0] if band else math.nan,
+                "band_high": band[1] if band else math.nan,
+                "lower_bound": _number(cell.get("lower_bound")),
+                "passed": passed,
                 "reason": tol.reason,
             }
         )
-    return pd.DataFrame(rows, columns=["cell", "ours", "paper", "ci_low", "ci_high", "kind", "tol", "passed", "reason"])
+    return pd.DataFrame(rows, columns=COMPARED_COLUMNS)
 
 
-def compare_tables(tables: Iterable[str | Path], paper: str | Path, tolerances: str | Path) -> pd.DataFrame:
+COMPARED_COLUMNS = ["cell", "ours", "paper", "ci_low", "ci_high", "kind", "tol", "band_low", "band_high", "lower_bound", "passed", "reason"]
+
+
+def load_bands(path: str | Path) -> dict[str, tuple[float, float]]:
+    """Regression bands ``{cell: (low, high)}`` of the banded cells (``config/regression_bands.yaml``)."""
+    spec = yaml.safe_load(Path(path).read_text()) or {}
+    return {cell: (float(low), float(high)) for cell, (low, high) in spec.get("bands", {}).items()}
+
+
+def regression_bands(tables: Iterable[str | Path], paper: str | Path, tolerances: str | Path) -> dict[str, list[float]]:
+    """The band of every banded cell of a full run: the 95 % CI of its mean, or a factor for timing.
+
+    A result cell's band is its bootstrap CI over seeds: a code change that moves the mean out
+    of it moves it by more than the run's Monte Carlo error.  Timing cells (``comp_*``) get
+    ``value / f .. value * f`` with ``f = TIMING_BAND_FACTOR``.
+    """
+    tol = load_tolerances(tolerances, paper)
+    cells = pd.concat([read_frame(path) for path in tables], ignore_index=True)
+    bands = {}
+    for cell in cells.to_dict("records"):
+        name = cell_name(cell["table"], cell["row"], cell["column"])
+        if name not in tol or tol[name].kind not in BANDED:
+            continue
+        value = float(cell["value"])
+        if str(cell["column"]).startswith("comp_"):
+            bands[name] = sorted([value / TIMING_BAND_FACTOR, value * TIMING_BAND_FACTOR])
+        else:
+            bands[name] = [float(cell["ci_low"]), float(cell["ci_high"])]
+    return bands
+
+
+def compare_tables(tables: Iterable[str | Path], paper: str | Path, tolerances: str | Path, bands: str | Path) -> pd.DataFrame:
     """:func:`compare_cells` over the cells of several table CSVs."""
     frames = [read_frame(path) for path in tables]
     cells = pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(columns=["table", "row", "column", "value", "paper"])
-    return compare_cells(cells, load_tolerances(tolerances, paper))
+    return compare_cells(cells, load_tolerances(tolerances, paper), load_bands(bands))
 
 
 def failing_cells(compared: pd.DataFrame) -> list[str]:
-    """Names of the cells outside their tolerance, with ours, paper and the tolerance.
+    """The cells outside their tolerance, band or bound, each with the numbers that fail.
 
-    ``passed`` may come back from a CSV as text: only an explicit False fails (not-compared
-    cells carry no verdict).
+    ``passed`` may come back from a CSV as text: only an explicit False fails.
     """
     failing = compared[compared["passed"].map(lambda passed: str(passed) == "False")]
-    return [f"{r.cell}: ours {r.ours:.6g}, paper {r.paper:.6g} ({r.kind} {r.tol:g})" for r in failing.itertuples()]
+    return [_failure(r) for r in failing.itertuples()]
+
+
+def _failure(r: Any) -> str:
+    if r.ours < _number(r.lower_bound, -math.inf):
+        return f"{r.cell}: ours {r.ours:.6g} below its physical lower bound {r.lower_bound:.6g}"
+    if r.kind in BANDED:
+        return f"{r.cell}: ours {r.ours:.6g} left its regression band [{r.band_low:.6g}, {r.band_high:.6g}] ({r.kind})"
+    return f"{r.cell}: ours {r.ours:.6g}, paper {r.paper:.6g} ({r.kind} {r.tol:g})"
 
 
 # -- re-runs ---------------------------------------------------------------------------------
@@ -179,3 +255,31 @@ def check_message(failures: list[str]) -> str:
     if not failures:
         return "check passed: every compared cell is within its tolerance and every re-run reproduces its batch run"
     return f"check failed: {len(failures)} item(s) outside tolerance\n" + "\n".join(f"  {f}" for f in failures)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``python -m arhc.tolerance bands``: write the regression bands of a committed full run."""
+    import argparse
+
+    parser = argparse.ArgumentParser(prog="python -m arhc.tolerance", description=main.__doc__)
+    parser.add_argument("command", choices=["bands"])
+    parser.add_argument("--tables", nargs="+", default=[f"report/tables/table{n}.csv" for n in range(1, 7)])
+    parser.add_argument("--paper", default="config/paper_values.yaml")
+    parser.add_argument("--tolerances", default="config/tolerances.yaml")
+    parser.add_argument("--out", default="config/regression_bands.yaml")
+    args = parser.parse_args(argv)
+    header = (
+        "# Regression bands of the cells that are not compared with the paper or do not reproduce it\n"
+        "# (kinds not_compared / deviates in config/tolerances.yaml), from the committed full run:\n"
+        "# the 95 % CI of the mean, or value / 1.5 .. value x 1.5 for CPU-time cells.  A change that\n"
+        "# moves such a cell fails `snakemake check` and tests/test_report_tables.py; regenerate\n"
+        "# this file (`python -m arhc.tolerance bands`) only in the commit that regenerates the report.\n"
+    )
+    bands = regression_bands(args.tables, args.paper, args.tolerances)
+    write_text(args.out, header + yaml.safe_dump({"bands": bands}, sort_keys=True))
+    print(f"{len(bands)} bands -> {args.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -87,6 +87,7 @@ claims:
 # Inputs of the comparison with the paper.
 paper_values: config/paper_values.yaml
 tolerances: config/tolerances.yaml
+regression_bands: config/regression_bands.yaml   # made from the committed full run (python -m arhc.tolerance bands)
 
 # Choices of this reproduction where the paper is silent or ambiguous (listed in report/index.md
 # beside the effective parameters of every scenario, which carry the remaining assumed values).

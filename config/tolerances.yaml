@@ -1,22 +1,37 @@
 # Tolerance of every compared cell of Tables 1-6: regenerated value ("ours", the mean over seeds
 # unless the column says otherwise) against config/paper_values.yaml.  `snakemake check` fails
-# and names each cell outside its tolerance.
+# and names each cell outside its tolerance (arhc/tolerance.py defines the kinds).
+#
+# Every tolerance states a principle chosen before looking at our value; reasons never quote our
+# numbers (the report shows them).  A cell that fails its principle is listed as `deviates` with
+# why; it and every `not_compared` cell stay bounded by a regression band around the committed
+# full run (config/regression_bands.yaml), and every cost cell by its physical lower bound (the
+# straight-line cost of its leg, arhc/bounds.py).
 #
 # kind:
-#   exact         |ours - paper| <= 1e-9 * max(|paper|, 1)       (configured inputs, not results)
-#   relative      |ours - paper| <= tol * |paper|
-#   absolute      |ours - paper| <= tol                          (in the column's unit)
-#   factor        max(ours / paper, paper / ours) <= tol         (both positive)
-#   not_compared  reported beside the paper's value, never fails (reason says why)
+#   exact         |ours - paper| <= 1e-9 * max(|paper|, 1)            (configured inputs)
+#   mc_error      |ours - paper| <= k * sqrt(2) * s / sqrt(n)          (k: the tolerance)
+#   single_run    paper's value within our per-seed 2.5-97.5 % range  (the paper shows one run)
+#   factor        max(ours / paper, paper / ours) <= tol
+#   not_compared  not comparable with the paper; bounded by its regression band
+#   deviates      fails the principle of its column; bounded by its regression band
 #
-# Keys are table -> column -> {kind, cells (the rows: a list, or row -> tol), reason}.  Every
-# table cell that has a paper value must appear here; a missing one is an error, not a pass.
+# Keys are table -> column -> {kind, cells (the rows: a list, or row -> tol), reason}, or a list
+# of such entries for different rows.  Every cell with a paper value must appear here.
+
+_principles:
+  - &mc_error_reason >-
+      The paper's value and ours are both means over 100 independent runs of the same scenario
+      on different forests and noise: they agree when they differ by less than 3 standard
+      errors of the difference of two such means (per-run spread measured on our runs; the
+      paper states none).
+  - &inputs_reason The value is an input of the reproduction (the paper's table), so it must be the paper's.
 
 table1:
   W_u0: &table1_weights
     kind: exact
     cells: [weights]
-    reason: The weights are inputs of the reproduction (Table 1), so they must be the paper's.
+    reason: *inputs_reason
   W_nav0: *table1_weights
   W_goal: *table1_weights
   W_safe: *table1_weights
@@ -26,24 +41,28 @@ table2:
   w1: &horizon_weights
     kind: exact
     cells: [Short, Long, Adapt0, Adapt1, Adapt2, Adapt3]
-    reason: The adaptive parameters are inputs of the reproduction (Table 2 presets).
+    reason: *inputs_reason
   w2: *horizon_weights
   w3: *horizon_weights
   cost_there:
-    kind: relative
-    cells: {Short: 0.03, Long: 0.03, Adapt0: 0.03, Adapt1: 0.03, Adapt2: 0.03, Adapt3: 0.03}
+    kind: deviates
+    cells: [Short, Long, Adapt0, Adapt1, Adapt2, Adapt3]
     reason: >-
-      The outbound cost is dominated by the navigation term along a near-straight 270 m flight,
-      which is set by the physics (speed, start, goal, W_nav0) rather than by the planner: a
-      straight line gives 48.8k against the paper's 49.5k (1.4 %).  Different forests and a
-      different optimiser may add a few detours, hence 3 %.
+      Fails the mc_error principle: our outbound mean is below the paper's by many standard
+      errors in every setting, although by little in relative terms (the report gives the
+      numbers) and above the straight-line bound.  The outbound cost is set by the physics of a
+      near-straight flight; the paper's planner (fmincon on its own forests) flies slightly
+      less direct paths than ours, and the paper does not state how its legs end.
   cost_back:
-    kind: relative
-    cells: {Short: 0.08, Long: 0.08, Adapt0: 0.08, Adapt1: 0.08, Adapt2: 0.08, Adapt3: 0.08}
-    reason: >-
-      The return cost contains the turn-around at the goal (about a quarter of it), whose shape
-      depends on the planner and on how a leg ends (goal region of 4 m); the paper's own
-      settings spread 4.7 % (65.95k-69.11k) for the same physics, hence 8 %.
+    - kind: mc_error
+      cells: {Adapt0: 3, Adapt1: 3}
+      reason: *mc_error_reason
+    - kind: deviates
+      cells: [Short, Long, Adapt2, Adapt3]
+      reason: >-
+        Fails the mc_error principle: our return mean is below the paper's.  The return cost
+        contains the turn-around at the goal, whose shape depends on the planner and on where
+        the outbound leg ended (the paper states neither).
   comp_there: &matlab_seconds
     kind: not_compared
     cells: [Short, Long, Adapt0, Adapt1, Adapt2, Adapt3]
@@ -53,42 +72,29 @@ table2:
   comp_back: *matlab_seconds
   comp_there_ratio:
     - kind: factor
-      cells: {Adapt3: 2.0}
-      reason: >-
-        Compute relative to Short (ratio of mean CPU seconds) removes the machine and language,
-        but not the optimiser: how SQP iterations scale with the number of stages (3 for Short,
-        10 for Long) differs between fmincon and this planner, and re-plans are 3.3x more
-        frequent for Short.  A factor of 2 separates "same ordering and magnitude" from a
-        different compute regime.
+      cells: {Adapt0: 2.0, Adapt2: 2.0, Adapt3: 2.0}
+      reason: &compute_regime >-
+        Compute relative to Short (ratio of mean CPU seconds) removes the machine and the
+        language but not the optimiser; a factor of 2 separates "the same compute regime" from
+        a different one.
     - kind: deviates
-      cells: [Long]
-      reason: >-
-        Not reproduced (full runs, 100 seeds, on two machines): Long uses 0.79-0.84x (outbound)
-        and 0.77-0.81x (return) the planner CPU of Short, the paper 3.9x.  With analytic
-        gradients (numba) one SLSQP re-plan costs ~3 ms at 10 stages and ~1 ms at 3 stages
-        (benchmarks/bench_planner.py), while Short re-plans 3.3x as often (control horizon
-        0.3 s vs 1 s); fmincon with finite-difference gradients grows much faster with the
-        number of stages.
-    - kind: deviates
-      cells: [Adapt0, Adapt1, Adapt2]
-      reason: >-
-        Not reproduced (full runs, 100 seeds, on two machines): the adaptive settings use
-        0.98-1.15x the outbound planner CPU of Short, the paper 2.0-2.2x; at the edge of a
-        factor 2, which the machine's timing noise crossed.  Same cause as
-        table2.Long.comp_there_ratio (Adapt3's 1.0-1.1x against the paper's 1.13x agrees).
+      cells: [Long, Adapt1]
+      reason: &compute_deviation >-
+        Fails the factor-2 principle.  With analytic gradients one re-plan costs little more at
+        10 stages than at 3, while Short re-plans 3.3x as often (control horizon 0.3 s vs 1 s);
+        fmincon with finite-difference gradients does work proportional to the number of
+        stages.  CPU seconds of this implementation therefore cannot test the paper's compute
+        ratios (a machine-independent count of work is the planned fix).
   comp_back_ratio:
-    - kind: deviates
-      cells: [Long, Adapt0, Adapt1, Adapt2, Adapt3]
-      reason: >-
-        Not reproduced (full runs on two machines): on the return leg every setting with long
-        plans uses less planner CPU than Short (ratios 0.77-0.95, paper 2.8-3.9); same cause as
-        table2.Long.comp_there_ratio.
+    kind: deviates
+    cells: [Long, Adapt0, Adapt1, Adapt2, Adapt3]
+    reason: *compute_deviation
 
 table3:
   W_u0: &table3_weights
     kind: exact
     cells: [weights]
-    reason: The weights are inputs of the reproduction (Table 3), so they must be the paper's.
+    reason: *inputs_reason
   W_nav0: *table3_weights
   W_goal: *table3_weights
   W_safe: *table3_weights
@@ -99,39 +105,35 @@ table4:
     kind: deviates
     cells: [Short, Long, Adapt0, Adapt1, Adapt2, Adapt3]
     reason: >-
-      Not reproduced (full run, 100 seeds): our outbound navigation + control cost with
-      Mahalanobis obstacles is 49.2k-49.3k in every setting (medians 48.9k), 1 % above our
-      fixed-radius runs, against the paper's 58.6k-65.0k.  The dead-end backtracking the paper
-      describes is rare outbound here (mean-median gap ~0.3k).  Why is not established;
-      candidate causes: our first-sight range prior from the detection geometry (small
-      ellipses from the first epoch) and the 8 m tree spacing (assumed).
+      Fails the mc_error principle: with Mahalanobis obstacles our outbound cost stays close to
+      the fixed-radius one, while the paper's rises by a fifth or more from dead-end
+      backtracking.  Candidate cause: our first-sight range prior from the detection geometry
+      gives small ellipses from the first epoch; a wide Gaussian prior (an unstated reading)
+      brings back the dead ends.
   without_info_there: *mahalanobis_there
   with_info_back:
-    - &mahalanobis_back
-      kind: relative
-      cells: {Long: 0.15, Adapt0: 0.15, Adapt1: 0.15, Adapt2: 0.15, Adapt3: 0.15}
-      reason: >-
-        With 3-sigma Mahalanobis obstacles the mean is dominated by backtracking outliers
-        (Sec. V.A.2); the paper's own return means spread 27 % across settings (68.0k-86.8k)
-        for nearly the same physics, so its 100-run means carry several % of Monte Carlo
-        error; hence 15 %.
-    - &short_back_deviation
+    - kind: mc_error
+      cells: {Adapt0: 3, Adapt1: 3, Adapt2: 3}
+      reason: *mc_error_reason
+    - &mahalanobis_back_deviation
       kind: deviates
-      cells: [Short]
+      cells: [Short, Long, Adapt3]
       reason: >-
-        Not reproduced (full run): Short's return cost is 66.7k, the paper's 86.8k (with info)
-        and 79.9k (without).  Ours is the lowest of the six settings on the return leg (the
-        others 71.0k-73.4k, inside 15 % of the paper), the paper's the highest.
-
+        Fails the mc_error principle: our return cost with Mahalanobis obstacles is below the
+        paper's; the paper's mean of a distribution with backtracking outliers carries a large
+        Monte Carlo error of its own, which the per-run spread of our runs may understate.
   without_info_back:
-    - *mahalanobis_back
-    - *short_back_deviation
+    - kind: mc_error
+      cells: {Long: 3, Adapt0: 3, Adapt1: 3, Adapt2: 3}
+      reason: *mc_error_reason
+    - <<: *mahalanobis_back_deviation
+      cells: [Short, Adapt3]
 
 table5:
   W_u0: &table5_weights
     kind: exact
     cells: [weights]
-    reason: The weights are inputs of the reproduction (Table 5), so they must be the paper's.
+    reason: *inputs_reason
   W_nav0: *table5_weights
   W_goal: *table5_weights
   W_safe: *table5_weights
@@ -141,29 +143,12 @@ table6:
   W_info0: &intercept_weights
     kind: exact
     cells: [Case1, Case2, Case3, Case4]
-    reason: The intercept weights are inputs of the reproduction (Table 6).
+    reason: *inputs_reason
   W_nav0: *intercept_weights
-  cap_m:
-    kind: absolute
-    cells: {Case1: 5.0, Case2: 5.0, Case3: 5.0, Case4: 5.0}
+  cap_m: &single_run
+    kind: single_run
+    cells: [Case1, Case2, Case3, Case4]
     reason: >-
-      The paper reports one run per case; its CAPs (0.2-5.8 m) are single draws of a quantity
-      that depends on the noise realisation.  Within 5 m of the paper's value (ours: mean over
-      seeds) means the run still intercepts the target as the paper's did.  Full run (100
-      seeds): Case1 1.25 m, Cases 2-4 0.82-0.85 m (medians 0.92 and 0.44-0.45 m).
-  trace_P_final_m2:
-    - kind: factor
-      cells: {Case1: 2.0}
-      reason: >-
-        One run per case in the paper, and the final covariance depends on the estimator's
-        process noise and the target prior, which the paper does not state (its filter had a
-        10-state 3D vehicle, ours a 2D one; prior spread assumed 40 m^2).  A factor of 2 checks
-        the magnitude, not the digits.
-    - kind: deviates
-      cells: [Case2, Case3, Case4]
-      reason: >-
-        Not reproduced (full run, 100 seeds): trace(P_rel,final) is 38 m^2 in Cases 2-4, the
-        paper's 81-173 m^2 (2-4.5x smaller here); Case1 24 m^2 against 34 m^2 is within the
-        factor.  Our relative covariance after 13 s of bearings is smaller than the paper's
-        (its prior and filter noise are not stated); the ordering (Case1 lowest, by 14 m^2)
-        does hold.
+      The paper reports one run per case: its value is reproduced when it is a plausible single
+      run of ours, i.e. inside our per-seed 2.5-97.5 % range.
+  trace_P_final_m2: *single_run

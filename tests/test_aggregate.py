@@ -19,7 +19,11 @@ SETTINGS = ("Short", "Long", "Adapt0", "Adapt1", "Adapt2", "Adapt3")
 WEIGHTS = {"w_u0": 0.5, "w_nav0": 0.0037, "w_goal": 0.0037, "w_safe": 1e10, "w_info0": 0.0}
 #: Effective parameters per setting, as ``params.json`` records them (horizon presets only).
 W3 = {"Short": 0.0, "Long": 0.0, "Adapt0": 0.0, "Adapt1": -0.1, "Adapt2": -1.0, "Adapt3": -10.0}
-PARAMS = {s: {"weights": WEIGHTS, "horizon": {"w1": 0.3, "w2": 1.0, "w3": W3[s]}} for s in SETTINGS}
+PARAMS = {
+    s: {"weights": WEIGHTS, "horizon": {"w1": 0.3, "w2": 1.0, "w3": W3[s]}, "start_m": [0.0, -15.0], "goal_m": [270.0, 0.0],
+        "goal_radius_m": 4.0, "vehicle": {"speed_mps": 10.0, "dt_s": 0.05}}
+    for s in SETTINGS
+}
 
 
 def nav_result(setting: str, seed: int, cost_there: float, cost_back: float, comp_there: float, comp_back: float) -> dict:
@@ -118,7 +122,7 @@ def test_table2_rejects_a_setting_the_paper_lacks(nav_frame: pd.DataFrame) -> No
 def test_table4_pairs_scenarios(nav_frame: pd.DataFrame) -> None:
     with_info = nav_frame.assign(cost=nav_frame.cost + 10.0, scenario="nav-info")
     paper = {s: {"with_info_there": 1, "with_info_back": 2, "without_info_there": 3, "without_info_back": 4} for s in SETTINGS}
-    cells = aggregate.table4(with_info, nav_frame, paper, Bootstrap(resamples=100)).set_index(["row", "column"])
+    cells = aggregate.table4(with_info, nav_frame, PARAMS, paper, Bootstrap(resamples=100)).set_index(["row", "column"])
     assert cells.loc[("Short", "with_info_there"), "value"] - cells.loc[("Short", "without_info_there"), "value"] == pytest.approx(10.0)
     assert cells.loc[("Long", "without_info_back"), "paper"] == 4
 

@@ -21,6 +21,7 @@ TABLES = [ROOT / "report" / "tables" / f"table{n}.csv" for n in range(1, 7)]
 def test_report_tables_within_tolerance():
     missing = [str(p) for p in TABLES if not p.exists()]
     assert not missing, f"report tables missing (run the reproduction): {missing}"
-    compared = compare_tables(TABLES, ROOT / "config" / "paper_values.yaml", ROOT / "config" / "tolerances.yaml")
+    compared = compare_tables(TABLES, ROOT / "config" / "paper_values.yaml", ROOT / "config" / "tolerances.yaml",
+                              ROOT / "config" / "regression_bands.yaml")
     assert len(compared) > 50
     assert failing_cells(compared) == []

@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from arhc import horizon
+from arhc.bounds import straight_line_cost
 from arhc.costs import Weights
 from arhc.receding import ReplanSchedule
 from arhc.simulation import ClosedLoop, GroundTruth, Leg, LoopConfig
@@ -29,6 +30,13 @@ def test_a_leg_ends_when_the_estimate_enters_the_goal_region() -> None:
     # straight at 10 m/s: the 4 m region around x = 60 m is entered after (60 - 4) / 10 = 5.6 s
     assert leg["sim_time_s"] == pytest.approx(5.6, abs=0.05 + 1e-9)
     assert leg["min_clearance_m"] == np.inf and leg["collisions"] == 0
+
+
+def test_a_straight_flight_costs_just_above_the_straight_line_bound() -> None:
+    (leg,) = fly(Leg("there", (60.0, 0.0), time_limit_s=30.0, goal_radius=4.0))
+    bound = straight_line_cost(60.0, 4.0, 10.0, 0.05, WEIGHTS.w_nav0)
+    # no trees, goal ahead: the flight is straight; it ends at 4 m, the bound stops at 4 + 2 m
+    assert bound <= leg["cost"] <= bound + 5 * WEIGHTS.w_nav0 * 6.0**2
 
 
 def test_a_leg_out_of_time_is_not_reached() -> None:
@@ -66,3 +74,13 @@ def test_schedule_replans_after_the_control_horizon_or_on_a_trigger() -> None:
     assert schedule.due(triggered=False)
     assert schedule.warm_start(np.arange(10.0), 10).tolist() == [2, 3, 4, 5, 6, 7, 8, 9, 9, 9]  # 1 s flown
     assert schedule.horizon(10.0, 0.0, triggered=True) == 3  # a new landmark: the short horizon, 1.5 s
+
+
+def test_straight_line_bound_by_explicit_flight() -> None:
+    """The bound equals a step-by-step straight flight that stops at goal radius + slack."""
+    distance, cost = 14.0, 0.0
+    while distance - 0.5 > 4.0 + 2.0:
+        distance -= 0.5  # 10 m/s x 50 ms
+        cost += 0.0037 * distance**2
+    assert straight_line_cost(14.0, 4.0, 10.0, 0.05, 0.0037) == pytest.approx(cost)
+    assert straight_line_cost(5.0, 4.0, 10.0, 0.05, 0.0037) == 0.0  # already at the end test

@@ -24,6 +24,9 @@ TOLERANCES = {
 }
 
 
+BANDS = {"table2.Short.comp_there": (0.05, 0.2), "table2.Long.comp_there": (0.1, 0.5)}
+
+
 def cells(**values: float) -> pd.DataFrame:
     """Table 2 cells named row__column with a regenerated value."""
     rows = []
@@ -47,17 +50,40 @@ def cells(**values: float) -> pd.DataFrame:
         ("exact", 0.0, 0.0037, 0.0037, True),
         ("exact", 0.0, 0.0038, 0.0037, False),
         ("relative", 0.05, math.nan, 100.0, False),
-        ("not_compared", 0.0, 1e9, 1.0, None),
+        # std 10 over n = 200 runs: 3 standard errors of a difference of means = 3 * sqrt(2) * 10 / sqrt(200) = 3
+        ("mc_error", 3.0, 102.9, 100.0, True),
+        ("mc_error", 3.0, 96.9, 100.0, False),
     ],
 )
 def test_within(kind, tol, ours, paper, expected) -> None:
-    assert Tolerance(kind, tol, "reason").within(ours, paper) is expected
+    assert Tolerance(kind, tol, "reason").within({"value": ours, "paper": paper, "std": 10.0, "n": 200}) is expected
+
+
+def test_single_run_paper_value_within_our_per_seed_range() -> None:
+    single = Tolerance("single_run", 0.0, "one run")
+    assert single.within({"value": 1.0, "paper": 4.0, "p025": 0.1, "p975": 4.5})
+    assert not single.within({"value": 1.0, "paper": 5.8, "p025": 0.1, "p975": 4.5})
+
+
+def test_banded_cells_fail_outside_their_band_and_need_one() -> None:
+    deviating = Tolerance("deviates", 0.0, "fails mc_error")
+    assert deviating.within({"value": 49_000.0, "paper": 60_000.0}, band=(48_900.0, 49_100.0))
+    assert not deviating.within({"value": 1e7, "paper": 60_000.0}, band=(48_900.0, 49_100.0))
+    with pytest.raises(ValueError, match="regression band"):
+        deviating.within({"value": 49_000.0, "paper": 60_000.0})
+
+
+def test_a_cost_below_its_physical_bound_fails_whatever_the_tolerance() -> None:
+    loose = Tolerance("relative", 0.5, "loose")
+    assert loose.within({"value": 48_700.0, "paper": 49_600.0, "lower_bound": 48_600.0})
+    assert not loose.within({"value": 48_500.0, "paper": 49_600.0, "lower_bound": 48_600.0})
 
 
 def test_failing_cells_are_named() -> None:
     tolerances = tolerance.load_tolerances(TOLERANCES, PAPER)
     compared = tolerance.compare_cells(
-        cells(Short__cost_there=103.0, Long__cost_there=120.0, Short__comp_there=0.1, Long__comp_there_ratio=9.0), tolerances
+        cells(Short__cost_there=103.0, Long__cost_there=120.0, Short__comp_there=0.1, Long__comp_there_ratio=9.0), tolerances,
+        BANDS,
     )
     failing = tolerance.failing_cells(compared)
     assert [f.split(":")[0] for f in failing] == ["table2.Long.cost_there", "table2.Long.comp_there_ratio"]
@@ -65,7 +91,7 @@ def test_failing_cells_are_named() -> None:
 
 
 def test_failing_survives_a_csv_round_trip(tmp_path) -> None:
-    compared = tolerance.compare_cells(cells(Short__cost_there=200.0, Short__comp_there=1.0), tolerance.load_tolerances(TOLERANCES, PAPER))
+    compared = tolerance.compare_cells(cells(Short__cost_there=200.0, Short__comp_there=0.1), tolerance.load_tolerances(TOLERANCES, PAPER), BANDS)
     compared.to_csv(tmp_path / "c.csv", index=False)
     assert tolerance.failing_cells(pd.read_csv(tmp_path / "c.csv")) == tolerance.failing_cells(compared)
     assert len(tolerance.failing_cells(compared)) == 1
@@ -74,7 +100,7 @@ def test_failing_survives_a_csv_round_trip(tmp_path) -> None:
 def test_cell_without_tolerance_is_an_error() -> None:
     paper = {"table2": {**PAPER["table2"], "Adapt1": {"cost_there": 1.0}}}
     with pytest.raises(ValueError, match="table2.Adapt1.cost_there"):
-        tolerance.compare_cells(cells(Short__cost_there=1.0).assign(row="Adapt1"), tolerance.load_tolerances(TOLERANCES, paper))
+        tolerance.compare_cells(cells(Short__cost_there=1.0).assign(row="Adapt1"), tolerance.load_tolerances(TOLERANCES, paper), BANDS)
 
 
 def test_tolerance_for_unknown_cell_is_an_error() -> None:
@@ -116,7 +142,31 @@ def test_check_message() -> None:
     assert "2 item(s)" in tolerance.check_message(["a", "b"])
 
 
-def test_deviating_cells_never_fail_and_need_a_row_list():
-    from arhc.tolerance import Tolerance
+COMMITTED_TABLES = [ROOT / "report" / "tables" / f"table{n}.csv" for n in range(1, 7)]
 
-    assert Tolerance("deviates", 0.0, "measured: ours 1.0 vs paper 3.9").within(1.0, 3.9) is None
+
+@pytest.fixture(scope="module")
+def committed_cells() -> pd.DataFrame:
+    return pd.concat([pd.read_csv(path) for path in COMMITTED_TABLES], ignore_index=True)
+
+
+def project_compare(cells: pd.DataFrame) -> pd.DataFrame:
+    return tolerance.compare_cells(
+        cells,
+        tolerance.load_tolerances(ROOT / "config/tolerances.yaml", ROOT / "config/paper_values.yaml"),
+        tolerance.load_bands(ROOT / "config/regression_bands.yaml"),
+    )
+
+
+def test_every_compared_cell_fails_when_moved_far(committed_cells: pd.DataFrame) -> None:
+    """Each cell with a paper value, moved alone to an absurd value, fails the check by name."""
+    assert tolerance.failing_cells(project_compare(committed_cells)) == []
+    compared = committed_cells[committed_cells["paper"].notna()]
+    assert len(compared) > 100
+    moved = ["value", "mean", "median", "ci_low", "ci_high", "p025", "p975"]
+    for index in compared.index:
+        cells = committed_cells.copy()
+        cells.loc[index, moved] = cells.loc[index, moved] * 1e3 + 1e6  # the whole distribution moves
+        name = tolerance.cell_name(*cells.loc[index, ["table", "row", "column"]])
+        failing = tolerance.failing_cells(project_compare(cells))
+        assert [f.split(":")[0] for f in failing] == [name]

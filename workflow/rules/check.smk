@@ -7,6 +7,7 @@ rule compare:
         tables=expand("report/tables/{table}.csv", table=TABLES),
         paper=repo(config["paper_values"]),
         tolerances=repo(config["tolerances"]),
+        bands=repo(config["regression_bands"]),
         reruns=[rerun for rerun, _ in RERUNS],
         batch_runs=[batch for _, batch in RERUNS],
         code=code("tolerance", "aggregate"),

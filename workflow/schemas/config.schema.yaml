@@ -4,7 +4,7 @@ description: >-
   every key).  Unknown keys are errors so that a typo cannot silently fall back to a default.
 type: object
 additionalProperties: false
-required: [run_label, output_dir, seeds, batch_size, scenarios, traces, figures, bootstrap, claims, paper_values, tolerances, assumptions]
+required: [run_label, output_dir, seeds, batch_size, scenarios, traces, figures, bootstrap, claims, paper_values, tolerances, regression_bands, assumptions]
 
 $defs:
   seeds:
@@ -159,6 +159,7 @@ properties:
       min_samples: {type: integer, minimum: 1}
   paper_values: {type: string, minLength: 1}
   tolerances: {type: string, minLength: 1}
+  regression_bands: {type: string, minLength: 1}
   assumptions:
     type: array
     items: {type: string, minLength: 1}

@@ -6,7 +6,9 @@ from arhc import aggregate, tolerance
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 
-cells = tolerance.compare_tables(snakemake.input.tables, snakemake.input.paper, snakemake.input.tolerances)
+cells = tolerance.compare_tables(
+    snakemake.input.tables, snakemake.input.paper, snakemake.input.tolerances, snakemake.input.bands
+)
 aggregate.write_frame(cells, snakemake.output.cells)
 reruns = tolerance.compare_reruns(zip(snakemake.input.reruns, snakemake.input.batch_runs, strict=True))
 aggregate.write_frame(reruns, snakemake.output.reruns)
