@@ -330,7 +330,17 @@ def summary_table(frame: pd.DataFrame, boot: Bootstrap) -> pd.DataFrame:
                     "count_positive": int(np.sum(finite > 0)),
                 }
             )
+        for rate, (numerator, denominator) in RATES.items():
+            if numerator in group and denominator in group:
+                pairs = group[[numerator, denominator]].astype(float)
+                value, low, high = boot.ratio_of_means(pairs[numerator], pairs[denominator])
+                rows.append({"setting": setting, "leg": leg, "metric": rate, "n": len(pairs), "mean": value,
+                             "median": math.nan, "ci_low": low, "ci_high": high})
     return pd.DataFrame(rows)
+
+
+#: Rates over all re-plans of a (setting, leg): ratio of the sums (= of the means) over runs.
+RATES = {"fallback_rate": ("fallbacks", "replans")}
 
 
 # -- formatting and writing ------------------------------------------------------------------
@@ -369,7 +379,7 @@ def cells_markdown(cells: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n"
 
 
-SUMMARY_METRICS = ("cost", "comp_s", "replans", "mean_horizon_s", "min_clearance_m", "sim_time_s", "info_cost")
+SUMMARY_METRICS = ("cost", "comp_s", "replans", "fallback_rate", "mean_horizon_s", "min_clearance_m", "sim_time_s", "info_cost")
 
 
 def summary_markdown(summary: pd.DataFrame) -> str:
@@ -385,9 +395,16 @@ def summary_markdown(summary: pd.DataFrame) -> str:
         n_runs = int(by["n"].max())
         out = [str(setting), str(leg), str(n_runs)]
         out += [str(int(by.loc[m, "count_positive"])) for m in counted]
-        out += [f"{format_number(by.loc[m, 'mean'])} ({format_number(by.loc[m, 'median'])})" for m in shown + extras]
+        out += [_mean_median(by.loc[m]) for m in shown + extras]
         lines.append("| " + " | ".join(out) + " |")
     return "\n".join(lines) + "\n"
+
+
+def _mean_median(row: pd.Series) -> str:
+    """``mean (median)``, or the mean alone for a rate (no per-run median)."""
+    if pd.isna(row["median"]):
+        return format_number(row["mean"])
+    return f"{format_number(row['mean'])} ({format_number(row['median'])})"
 
 
 def write_frame(frame: pd.DataFrame, path: str | Path) -> None:

@@ -171,3 +171,13 @@ def test_write_table_is_atomic_and_complete(tmp_path, nav_frame: pd.DataFrame) -
     assert sorted(p.name for p in tmp_path.iterdir()) == ["t.csv", "t.md"]  # no temporary left behind
     back = pd.read_csv(tmp_path / "t.csv")
     assert len(back) == len(cells) and list(back.columns) == aggregate.CELL_COLUMNS
+
+
+def test_fallback_rate_is_fallbacks_over_replans_of_all_runs(nav_frame: pd.DataFrame) -> None:
+    frame = nav_frame.copy()
+    frame["fallbacks"] = frame["seed"]  # seeds 0-4 over 10 re-plans each: 10 / 50 = 0.2
+    summary = aggregate.summary_table(frame, Bootstrap(resamples=100))
+    row = summary[(summary.setting == "Long") & (summary.leg == "there") & (summary.metric == "fallback_rate")].iloc[0]
+    assert row["mean"] == pytest.approx(0.2) and row["ci_low"] <= 0.2 <= row["ci_high"]
+    (line,) = [line for line in aggregate.summary_markdown(summary).splitlines() if line.startswith("| Long | there")]
+    assert f"| {aggregate.format_number(0.2)} |" in line
