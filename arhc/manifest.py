@@ -170,7 +170,10 @@ FIGURES: Mapping[str, Figure] = _by_id(
         "intercept",
         "Intercept paths of Case1-Case4",
         "Flown paths of the target intercept for Case1-Case4 (increasing navigation weight), with "
-        "the true target and each case's closest approach point.",
+        "the true target and each case's closest approach point; the inset zooms on the target. "
+        "Cases 2-4 nearly coincide: with the paper's weights the information cost per stage "
+        "(at most W_info0 times the smallest eigenvalue of P_rel) is orders of magnitude below the "
+        "navigation cost once the target has been seen, so every W_nav0 > 0 flies at the target.",
     ),
     Figure(
         "fig12",
