@@ -55,6 +55,22 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print(f"arhc {args.command}: interrupted; nothing written", file=sys.stderr)
         return 130
+    except Exception as error:
+        # a signal inside a library call (e.g. numba loading its cache) can surface as another error
+        interrupt = _interrupt_behind(error)
+        if interrupt is None:
+            raise
+        print(f"arhc {args.command}: interrupted; nothing written", file=sys.stderr)
+        return 130 if isinstance(interrupt, KeyboardInterrupt) else int(interrupt.code)
+
+
+def _interrupt_behind(error: BaseException) -> KeyboardInterrupt | SystemExit | None:
+    """The Ctrl-C or SIGTERM an exception was raised from, if any."""
+    while error is not None:
+        if isinstance(error, (KeyboardInterrupt, SystemExit)):
+            return error
+        error = error.__cause__ or error.__context__
+    return None
 
 
 def _run(args: argparse.Namespace) -> int:

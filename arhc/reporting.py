@@ -26,7 +26,7 @@ from arhc.aggregate import format_number
 from arhc.outputs import write_text
 from arhc.claims import FAILS, HOLDS, INCONCLUSIVE, NOT_EVALUATED
 from arhc.manifest import FIGURES, TABLES
-from arhc.tolerance import UNCHECKED
+from arhc.tolerance import BANDED
 
 PACKAGES = ("arhc", "numpy", "scipy", "pandas", "matplotlib", "numba", "cvxpy", "clarabel", "filterpy", "pyyaml", "snakemake")
 SESSION_GAP_S = 60.0  # idle time [s] that separates two Snakemake invocations in the job records
@@ -153,23 +153,27 @@ def claims_section(claims: pd.DataFrame) -> str:
 
 
 def tolerance_section(cells: pd.DataFrame, reruns: pd.DataFrame) -> str:
-    compared = cells[~cells["kind"].isin(UNCHECKED)]
+    compared = cells[~cells["kind"].isin(BANDED)]
     deviating = cells[cells["kind"] == "deviates"]
-    failed = compared[compared["passed"].map(lambda p: str(p) == "False")]
+    not_compared = cells[cells["kind"] == "not_compared"]
+    failed = cells[cells["passed"].map(lambda p: str(p) == "False")]
     out = ["## Comparison with the paper's tables\n"]
     out.append(
-        f"{len(compared)} cells compared with config/paper_values.yaml within config/tolerances.yaml, "
-        f"**{len(failed)} outside their tolerance** (`snakemake check` fails on these). "
-        f"**{len(deviating)} cells are not reproduced** (kind `deviates`: listed below with the reason). "
-        f"{len(cells) - len(compared) - len(deviating)} cells are shown but not compared (reason in the file).\n"
+        f"{len(compared)} cells compared with config/paper_values.yaml by the principle config/tolerances.yaml "
+        f"states for each; **{len(deviating)} cells are not reproduced** (kind `deviates`: they fail their "
+        f"column's principle; listed below with the reason); {len(not_compared)} cells are shown but not "
+        "comparable (Matlab seconds).  Deviating and not-compared cells stay inside a regression band around "
+        "the committed full run (config/regression_bands.yaml), and every cost stays above the straight-line "
+        f"bound of its leg.  **{len(failed)} cells fail** (`snakemake check` fails on these).\n"
     )
     if len(failed):
-        out.append(_markdown_table(failed[["cell", "ours", "paper", "kind", "tol"]]))
+        out.append(_markdown_table(failed[["cell", "ours", "paper", "kind", "tol", "band_low", "band_high", "lower_bound"]]))
     if len(deviating):
         out.append("\n**Not reproduced (deviations from the paper).**\n")
         out.append(_markdown_table(deviating[["cell", "ours", "ci_low", "ci_high", "paper", "reason"]]))
     out.append("\n<details><summary>Every compared cell and its reason</summary>\n")
-    out.append("\n" + _markdown_table(cells[["cell", "ours", "ci_low", "ci_high", "paper", "kind", "tol", "passed", "reason"]]) + "\n</details>\n")
+    columns = ["cell", "ours", "ci_low", "ci_high", "paper", "kind", "tol", "band_low", "band_high", "lower_bound", "passed", "reason"]
+    out.append("\n" + _markdown_table(cells[columns]) + "\n</details>\n")
     identical = reruns["identical"].map(lambda v: str(v) == "True")
     out.append(
         f"\n**Reproducibility.** {int(identical.sum())} of {len(reruns)} traced re-runs reproduce the batch "

@@ -41,7 +41,8 @@ def test_write_index_has_every_section(tmp_path) -> None:
     )
     claims.to_csv(tmp_path / "claims.csv", index=False)
     pd.DataFrame([{"cell": "table2.Short.a", "ours": 1.0, "paper": 2.0, "ci_low": 0.5, "ci_high": 1.5, "kind": "relative",
-                   "tol": 0.1, "passed": False, "reason": "r"}]).to_csv(tmp_path / "cells.csv", index=False)
+                   "tol": 0.1, "band_low": None, "band_high": None, "lower_bound": None, "passed": False,
+                   "reason": "r"}]).to_csv(tmp_path / "cells.csv", index=False)
     pd.DataFrame([{"rerun": "x", "batch": "y", "identical": True, "difference": ""}]).to_csv(tmp_path / "reruns.csv", index=False)
     config = {"run_label": "test", "seeds": {"first": 0, "count": 3}, "batch_size": 1,
               "bootstrap": {"resamples": 100, "confidence": 0.95, "seed": 1},
@@ -56,7 +57,7 @@ def test_write_index_has_every_section(tmp_path) -> None:
     for heading in ("# Reproduction report: test", "## Claims of the paper", "## Comparison with the paper's tables", "## Tables 1-6",
                     "## Figures 4-13", "## Runs per scenario", "## Assumptions", "## Run"):
         assert heading in text
-    assert "**1 outside their tolerance**" in text and "table2.Short.a" in text
+    assert "**1 cells fail**" in text and "table2.Short.a" in text
     assert "### Figure 6. Navigation with fixed-radius obstacles (nav-fixed)\n\n![fig06](figures/fig06.png)\n\nFinal trajectory cost" in text
     assert "### Table 2. Adaptive parameters" in text
     assert "- an assumption" in text and "| n_trees | 100 | config |" in text

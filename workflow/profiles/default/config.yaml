@@ -3,6 +3,6 @@
 cores: 2
 scheduler: greedy          # the ILP scheduler spends minutes on ~300 short jobs; greedy is instant
 rerun-incomplete: true     # a job interrupted mid-write is re-run (outputs are written atomically anyway)
-printshellcmds: true
+printshellcmds: false     # every rule runs a script: the shell command would print "None"
 keep-going: false          # stop at the first failing job
 show-failed-logs: true
