@@ -5,7 +5,7 @@ rule table:
     """One of Tables 1-6: regenerated cells (mean, median, 95% CI) beside the paper's values."""
     input:
         unpack(table_inputs),
-        code=code("aggregate", "manifest"),
+        code=code("aggregate", "bounds", "manifest"),
     output:
         csv=report("report/tables/{table}.csv", caption="../report/table.rst", category="Tables"),
         md="report/tables/{table}.md",
