@@ -104,18 +104,18 @@ jobs=$(squeue -h -t COMPLETED -o %i | wc -l)   # finished jobs stay listed for M
 echo "SLURM: $jobs jobs completed"
 run "$tmp/local" default
 
-python -B - "$tmp/slurm/results/runs" "$tmp/local/results/runs" <<'EOF'
+python -B - "$tmp/slurm/output/ci/results/runs" "$tmp/local/output/ci/results/runs" <<'EOF'
 import json, sys
 from pathlib import Path
-sys.path.insert(0, "scripts")
-from same_results import differences
+sys.path.insert(0, ".")
+from arhc.results import differences
 slurm, local = map(Path, sys.argv[1:])
 files = sorted(path.relative_to(local) for path in local.rglob("*.json"))
 if not files or files != sorted(path.relative_to(slurm) for path in slurm.rglob("*.json")):
     sys.exit("the two runs wrote different result files")
 different = 0
 for name in files:
-    found = differences(json.loads((local / name).read_text()), json.loads((slurm / name).read_text()), str(name), False)
+    found = differences(json.loads((local / name).read_text()), json.loads((slurm / name).read_text()), str(name))
     different += bool(found)
     for line in found[:10]:
         print(line)
