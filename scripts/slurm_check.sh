@@ -31,6 +31,7 @@ cleanup() {
   local status=$? i
   if [ "$status" != 0 ]; then
     tail -n 20 "$tmp"/*.log 2>/dev/null || true
+    find "$tmp"/slurm/output/ci/.snakemake/slurm_logs "$tmp"/slurm/output/ci/logs -name "*.log" -print -exec head -n 40 {} \; 2>/dev/null | head -n 120 || true
     if timeout 10 scancel --user=root 2>/dev/null; then sleep 2; fi   # slurmd ends the jobs' processes
   fi
   for ((i = ${#pids[@]} - 1; i >= 0; i--)); do   # slurmd, slurmctld, then munged
