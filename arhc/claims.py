@@ -1,10 +1,11 @@
 """The paper's claims (Sec. III-VI) tested on regenerated data.
 
-Each claim is a declarative definition (:data:`CLAIMS`): which scenario, metric, settings and
-legs it is about and which kind of comparison it states.  Evaluating it turns the data into one
-or more *tests*; a test is a statistic of a data matrix whose rows are seeds (or traced runs),
-its percentile-bootstrap interval (rows resampled together, so the same forest stays paired
-across settings and scenarios), and an interval hypothesis on it.  A test
+Each claim is a declarative definition (:data:`CLAIMS`): the sentence of the paper it tests (a
+short verbatim quote and its section), what is measured in this reproduction's terms, and the
+comparison that measures it (which scenario, metric, settings, legs or traced runs).  Evaluating
+it turns the data into one or more *tests*; a test is a statistic of a data matrix whose rows
+are seeds (or traced runs), its percentile-bootstrap interval (rows resampled together, so the
+same forest stays paired across settings and scenarios), and an interval hypothesis on it.  A test
 
 * **holds** when the whole confidence interval lies inside the hypothesis,
 * **does not hold** when the whole interval lies outside it,
@@ -13,31 +14,51 @@ across settings and scenarios), and an interval hypothesis on it.  A test
 * is **not evaluated** when the data it needs were not produced.
 
 A claim holds when all its tests hold, does not hold when any test does not, and is
-inconclusive otherwise.  No verdict is written down anywhere but computed here.
+inconclusive otherwise (a claim quantified over "some" case, such as "not always better",
+holds when any test holds and does not hold when every test does not).
+
+Some statements of the paper are **identities** of the model: true for any data, e.g. the
+A-optimality information velocity is a sum of ``1 / (r^2 sigma^2)`` and so peaks at minimum
+range whatever the prior.  Such a claim carries the one-line reason (``Claim.identity``); its
+verdict is ``identity``, never counted as a reproduced result, and its tests are reported as a
+numerical check of the code.  No verdict is written down anywhere but computed here.
 """
 
 from __future__ import annotations
 
 import math
+from collections import Counter
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 import pandas as pd
 import yaml
 from numpy.typing import NDArray
 
-from arhc.aggregate import Bootstrap
+from arhc.aggregate import Bootstrap, format_number
+from arhc.dynamics import wrap_angle
 from arhc.results import load_run, load_trace
+from arhc.sensors import Camera
 
 HOLDS, FAILS, INCONCLUSIVE, NOT_EVALUATED = "holds", "does not hold", "inconclusive", "not evaluated"
+IDENTITY = "identity"  # the verdict of a claim that is an identity of the model (not a result)
+RESULT = "result"  # the kind of every other claim
+ALL, ANY = "all", "any"  # a claim about every case, or about some case
 NAV_LEGS = ("there", "back")
+FIXED = ("Short", "Long")
 ADAPTIVE = ("Adapt0", "Adapt1", "Adapt2", "Adapt3")
 NAVIGATION = ("nav-fixed", "nav-mahalanobis", "nav-info")
-FOREST_SETTINGS = ("Short", "Long", *ADAPTIVE)
-COLUMNS = ["claim", "level", "test", "statement", "source", "estimate", "ci_low", "ci_high", "hypothesis", "n", "verdict", "note"]
+FOREST_SETTINGS = (*FIXED, *ADAPTIVE)
+INTERCEPT_CASES = ("Case1", "Case2", "Case3", "Case4")
+CRITERIA = ("D", "A", "E")
+FIG4_CASES = ("single", "cooperative")
+COLUMNS = [
+    "claim", "level", "kind", "test", "statement", "quote", "source",
+    "estimate", "ci_low", "ci_high", "hypothesis", "n", "verdict", "note", "evidence",
+]  # fmt: skip
 
 Statistic = Callable[[NDArray[np.float64]], NDArray[np.float64]]
 
@@ -45,12 +66,13 @@ Statistic = Callable[[NDArray[np.float64]], NDArray[np.float64]]
 # -- evidence --------------------------------------------------------------------------------
 @dataclass(frozen=True)
 class TracedRun:
-    """One run's trace arrays (contract: Trace NPZ) and its identity."""
+    """One run's trace arrays (contract: Trace NPZ), its identity and effective parameters."""
 
     scenario: str
     setting: str
     seed: int
     arrays: Mapping[str, NDArray[Any]]
+    params: Mapping[str, Any] = field(default_factory=dict)
 
 
 @dataclass
@@ -79,7 +101,7 @@ class Evidence:
         runs = []
         for npz, result_json in traces:
             result = load_run(result_json)
-            runs.append(TracedRun(result["scenario"], result["setting"], int(result["seed"]), load_trace(npz)))
+            runs.append(TracedRun(result["scenario"], result["setting"], int(result["seed"]), load_trace(npz), result["params"]))
         fig04_frame = cap_times = None
         if fig04 is not None:
             from arhc.bot import case_cap_times
@@ -105,6 +127,15 @@ class Evidence:
 
     def traced(self, scenario: str) -> list[TracedRun]:
         return [run for run in self.traces if run.scenario == scenario]
+
+    def fig04_series(self, criterion: str, case: str, column: str) -> tuple[NDArray[np.float64], NDArray[np.float64]] | None:
+        """Times and values of one Figure 4 series (rows where it is defined), or None without them."""
+        if self.fig04 is None:
+            return None
+        rows = self.fig04[(self.fig04["criterion"] == criterion) & (self.fig04["case"] == case)].dropna(subset=[column])
+        if rows.empty:
+            return None
+        return rows["t"].to_numpy(dtype=float), rows[column].to_numpy(dtype=float)
 
 
 # -- tests -----------------------------------------------------------------------------------
@@ -162,10 +193,6 @@ def _difference_of_means(s: NDArray[np.float64]) -> NDArray[np.float64]:
     return s[..., 0].mean(axis=1) - s[..., 1].mean(axis=1)
 
 
-def _ratio_of_means(s: NDArray[np.float64]) -> NDArray[np.float64]:
-    return s[..., 0].mean(axis=1) / s[..., 1].mean(axis=1)
-
-
 def _mean(s: NDArray[np.float64]) -> NDArray[np.float64]:
     return s[..., 0].mean(axis=1)
 
@@ -188,7 +215,18 @@ def _matrix(frame: pd.DataFrame | None) -> NDArray[np.float64] | None:
     return None if frame is None else frame.to_numpy(dtype=float)
 
 
-# -- claim kinds -----------------------------------------------------------------------------
+def _fixed(name: str, value: float | None, hypothesis: Hypothesis) -> Test:
+    """A deterministic test (one number, no seeds); ``None`` means its data are missing."""
+    return Test(name, None if value is None else np.array([[value]]), _mean, hypothesis, resample=False)
+
+
+class Comparison(Protocol):
+    """What a claim measures: the tests it makes of the evidence, given the configured thresholds."""
+
+    def tests(self, ev: Evidence, th: Mapping[str, float]) -> list[Test]: ...
+
+
+# -- comparisons of run results (one row per seed) --------------------------------------------
 @dataclass(frozen=True)
 class Order:
     """``metric(a) < metric(b)`` for each pair ``(a, b)`` of settings and each leg, paired by seed."""
@@ -239,32 +277,49 @@ class PairedLess:
 
 
 @dataclass(frozen=True)
-class RatioNear:
-    """``mean(metric, numerator) / mean(metric, denominator)`` within a factor ``ratio_band`` of the paper's."""
+class LegEffectRatio:
+    """An effect on leg ``large`` is positive and at least ``factor`` times the effect on leg ``small``.
+
+    The effect on a leg is the mean ``metric`` of the ``reference`` settings minus that of the
+    ``treated`` settings (the reduction the treatment brings), paired by seed.  Tested linearly,
+    ``effect(large) - factor * effect(small) > 0`` together with ``effect(large) > 0``: a ratio
+    of two differences near zero has no usable interval and flips sign with its denominator.
+    """
 
     scenario: str
     metric: str
-    legs: tuple[str, ...]
-    numerator: str
-    denominator: str
+    reference: tuple[str, ...]
+    treated: tuple[str, ...]
+    small: str
+    large: str
+    factor: str  # key of the claims thresholds
     paper_table: str
     paper_columns: Mapping[str, str]  # leg -> column of the paper's table
 
+    def _paper_effect(self, ev: Evidence, leg: str) -> float:
+        table, column = ev.paper[self.paper_table], self.paper_columns[leg]
+        return float(np.mean([table[s][column] for s in self.reference]) - np.mean([table[s][column] for s in self.treated]))
+
     def tests(self, ev: Evidence, th: Mapping[str, float]) -> list[Test]:
-        tests = []
-        for leg in self.legs:
-            column = self.paper_columns[leg]
-            reference = ev.paper[self.paper_table][self.numerator][column] / ev.paper[self.paper_table][self.denominator][column]
-            band = th["ratio_band"]
-            tests.append(
-                Test(
-                    f"{self.scenario} {leg}: {self.metric} {self.numerator}/{self.denominator} vs paper {reference:.3g}",
-                    _matrix(ev.paired([(self.scenario, self.numerator, leg, self.metric), (self.scenario, self.denominator, leg, self.metric)])),
-                    _ratio_of_means,
-                    Hypothesis(reference / band, reference * band),
-                )
-            )
-        return tests
+        factor, r, width = th[self.factor], len(self.reference), len(self.reference) + len(self.treated)
+        columns = [(self.scenario, s, leg, self.metric) for leg in (self.small, self.large) for s in (*self.reference, *self.treated)]
+        data = _matrix(ev.paired(columns))
+
+        def effect(s: NDArray[np.float64], block: int) -> NDArray[np.float64]:
+            b = s[..., block * width : (block + 1) * width]
+            return b[..., :r].mean(axis=(1, 2)) - b[..., r:].mean(axis=(1, 2))
+
+        paper = self._paper_effect(ev, self.large) / self._paper_effect(ev, self.small)
+        effect_name = f"{self.metric} of {', '.join(self.reference)} minus {', '.join(self.treated)}"
+        return [
+            Test(f"{self.scenario} {self.large}: {effect_name} (mean)", data, lambda s: effect(s, 1), Hypothesis(lower=0.0)),
+            Test(
+                f"{self.scenario}: that effect {self.large} - {factor:g} x {self.small} (paper's ratio {paper:.3g})",
+                data,
+                lambda s: effect(s, 1) - factor * effect(s, 0),
+                Hypothesis(lower=0.0),
+            ),
+        ]
 
 
 @dataclass(frozen=True)
@@ -350,6 +405,7 @@ class Threshold:
         ]
 
 
+# -- quantities of a traced run ----------------------------------------------------------------
 def largest_rise(series: NDArray[np.float64]) -> float:
     """Largest step-to-step increase of a series relative to its range (0 for a non-increasing one)."""
     x = np.asarray(series, dtype=float)
@@ -360,6 +416,90 @@ def largest_rise(series: NDArray[np.float64]) -> float:
     return 0.0 if span == 0 else float(max(np.diff(x).max(), 0.0) / span)
 
 
+def _epochs(run: TracedRun) -> NDArray[np.int64]:
+    """Index of the 20 Hz step of each camera epoch (``snap_t``) of a trace."""
+    t = np.asarray(run.arrays["t"], dtype=float)
+    return np.clip(np.searchsorted(t, np.asarray(run.arrays["snap_t"], dtype=float) - 1e-6), 0, len(t) - 1)
+
+
+def aircraft_error(run: TracedRun) -> NDArray[np.float64]:
+    """Absolute position error of the aircraft estimate [m] at each camera epoch (SLAM trace)."""
+    i = _epochs(run)
+    return np.linalg.norm(run.arrays["est_pose"][i, :2] - run.arrays["true_pose"][i, :2], axis=1)
+
+
+def target_error(run: TracedRun) -> NDArray[np.float64]:
+    """Absolute position error of the landmark estimates [m], mean over the estimated ones, per epoch."""
+    return np.nanmean(np.linalg.norm(run.arrays["lm_mean"] - run.arrays["trees"][None], axis=2), axis=1)
+
+
+def relative_error(run: TracedRun) -> NDArray[np.float64]:
+    """Error of the estimated landmark-minus-aircraft position [m], mean over landmarks, per epoch."""
+    i = _epochs(run)
+    estimated = run.arrays["lm_mean"] - run.arrays["est_pose"][i, None, :2]
+    true = run.arrays["trees"][None] - run.arrays["true_pose"][i, None, :2]
+    return np.nanmean(np.linalg.norm(estimated - true, axis=2), axis=1)
+
+
+def total_turn_rad(run: TracedRun) -> float:
+    """Total absolute heading change of the flown path [rad] (path length is fixed: constant speed)."""
+    return float(np.abs(wrap_angle(np.diff(run.arrays["true_pose"][:, 2]))).sum())
+
+
+def _sightings(run: TracedRun) -> NDArray[np.bool_]:
+    """Standoff trace: whether each aircraft's camera sees the target, ``(epochs, aircraft)``.
+
+    Recomputed from the recorded poses with the run's camera (``arhc.standoff`` builds it as
+    ``Camera(max_range=camera_range)``), so it is the visibility the simulation used.
+    """
+    camera, i = Camera(max_range=float(run.params["camera_range"])), _epochs(run)
+    target = run.arrays["target_true"][i]
+    return np.array([[camera.visible(run.arrays[key][k], target[j][None])[0] for key in ("true_pose", "aircraft2_pose")]
+                     for j, k in enumerate(i)]).reshape(len(i), 2)
+
+
+def target_in_view(run: TracedRun) -> NDArray[np.bool_]:
+    """Standoff trace: whether either aircraft sees the target, per camera epoch."""
+    return _sightings(run).any(axis=1)
+
+
+def _trigger_horizon(run: TracedRun) -> NDArray[np.bool_]:
+    """Standoff trace: whether the horizon in force at each epoch was forced short by a trigger.
+
+    The target coming into an aircraft's view (and the start) triggers a minimum-horizon re-plan
+    at the next step (Sec. IV, trigger (a)); the horizon logged at an epoch is the one of the
+    last re-plan strictly before it.
+    """
+    seen, snap_t = _sightings(run), np.asarray(run.arrays["snap_t"], dtype=float)
+    replan_t = np.asarray(run.arrays["replan_t"], dtype=float)
+    new = seen & ~np.vstack([np.zeros((1, seen.shape[1]), dtype=bool), seen[:-1]])
+    trigger_t = np.concatenate([[0.0], snap_t[new.any(axis=1)]])
+    last = np.searchsorted(replan_t, snap_t - 1e-6) - 1
+    return (last >= 0) & np.isin(np.round(replan_t[np.maximum(last, 0)], 6), np.round(trigger_t, 6))
+
+
+def horizon_change_out_of_view(run: TracedRun) -> float:
+    """Planning horizon while the target is out of view of both aircraft minus before it left [s].
+
+    Per episode out of view: the mean horizon over its epochs minus the mean over the in-view
+    epochs since the previous episode, leaving out horizons forced short by a sighting trigger
+    (a different rule of Sec. IV that would otherwise decide the comparison); the mean over the
+    run's episodes, NaN if the target never leaves the view.
+    """
+    seen, horizon = target_in_view(run), np.asarray(run.arrays["horizon_s"], dtype=float)
+    usable = ~_trigger_horizon(run)
+    changes = []
+    for k in np.flatnonzero(seen[:-1] & ~seen[1:]) + 1:  # first out-of-view epoch of each episode
+        back, ahead = np.flatnonzero(~seen[:k]), np.flatnonzero(seen[k:])
+        before = np.arange(int(back[-1]) + 1 if len(back) else 0, k)
+        after = np.arange(k, k + int(ahead[0]) if len(ahead) else len(seen))
+        before, after = before[usable[before]], after[usable[after]]
+        if len(before) and len(after):
+            changes.append(horizon[after].mean() - horizon[before].mean())
+    return float(np.mean(changes)) if changes else math.nan
+
+
+# -- comparisons of traced runs ----------------------------------------------------------------
 @dataclass(frozen=True)
 class TraceMonotone:
     """A trace series of each traced run rises somewhere (``rises``) or never rises (monotone decrease).
@@ -416,149 +556,476 @@ class TraceLateVsEarly:
 
 
 @dataclass(frozen=True)
-class PeakAtCap:
-    """Figure 4: the time of the largest information velocity of ``criterion`` is within tolerance of a CAP."""
+class TraceChange:
+    """Each epoch ``series`` of the traced runs ends above (``increases``) or below where it started.
 
-    criterion: str
-    quantity: str = "velocity"
+    Per run the statistic is the last minus the first defined value; its mean over traced runs
+    (all settings of the scenario) is compared with 0.
+    """
+
+    scenario: str
+    series: tuple[Callable[[TracedRun], NDArray[np.float64]], ...]
+    increases: bool
 
     def tests(self, ev: Evidence, th: Mapping[str, float]) -> list[Test]:
-        tol = th["peak_tolerance_s"]
-        if ev.fig04 is None or ev.cap_times is None:
-            return [Test(f"Fig. 4 {self.criterion}: peak of {self.quantity} - CAP time", None, _mean, Hypothesis(-tol, tol))]
         tests = []
-        for case, caps in ev.cap_times.items():
-            rows = ev.fig04[(ev.fig04["criterion"] == self.criterion) & (ev.fig04["case"] == case)].dropna(subset=[self.quantity])
-            if rows.empty:
-                tests.append(Test(f"Fig. 4 {self.criterion} {case}: peak of {self.quantity} - CAP time", None, _mean, Hypothesis(-tol, tol)))
-                continue
-            t_peak = float(rows["t"].to_numpy()[np.argmax(rows[self.quantity].to_numpy())])
-            offset = t_peak - float(np.asarray(caps)[np.argmin(np.abs(np.asarray(caps) - t_peak))])
+        for series in self.series:
+            rows = []
+            for run in ev.traced(self.scenario):
+                x = series(run)
+                x = x[~np.isnan(x)]
+                if len(x) >= 2:
+                    rows.append([x[-1] - x[0]])
             tests.append(
                 Test(
-                    f"Fig. 4 {self.criterion} {case}: peak of {self.quantity} at {t_peak:g} s minus nearest CAP time",
-                    np.array([[offset]]),
+                    f"{self.scenario}: {series.__name__} last minus first epoch, mean over {len(rows)} traced run(s)",
+                    np.array(rows) if rows else None,
                     _mean,
-                    Hypothesis(-tol, tol),
-                    resample=False,
+                    Hypothesis(lower=0.0) if self.increases else Hypothesis(upper=0.0),
                 )
             )
         return tests
 
 
 @dataclass(frozen=True)
+class TraceOrder:
+    """``quantity(a) < quantity(b)`` of traced runs for each pair ``(a, b)`` of settings, paired by seed."""
+
+    scenario: str
+    quantity: Callable[[TracedRun], float]
+    pairs: tuple[tuple[str, str], ...]
+
+    def tests(self, ev: Evidence, th: Mapping[str, float]) -> list[Test]:
+        values = {(run.setting, run.seed): self.quantity(run) for run in ev.traced(self.scenario)}
+        tests = []
+        for a, b in self.pairs:
+            seeds = sorted({seed for setting, seed in values if setting == a} & {seed for setting, seed in values if setting == b})
+            tests.append(
+                Test(
+                    f"{self.scenario}: {self.quantity.__name__} {a} < {b} (mean difference over {len(seeds)} traced seed(s))",
+                    np.array([[values[a, seed], values[b, seed]] for seed in seeds]) if seeds else None,
+                    _difference_of_means,
+                    Hypothesis(upper=0.0),
+                )
+            )
+        return tests
+
+
+@dataclass(frozen=True)
+class TraceNegative:
+    """A per-run quantity of the traced runs is below 0 on average (runs where it is NaN left out)."""
+
+    scenario: str
+    quantity: Callable[[TracedRun], float]
+
+    def tests(self, ev: Evidence, th: Mapping[str, float]) -> list[Test]:
+        values = [self.quantity(run) for run in ev.traced(self.scenario)]
+        rows = [[v] for v in values if not math.isnan(v)]
+        return [
+            Test(
+                f"{self.scenario}: {self.quantity.__name__}, mean over {len(rows)} of {len(values)} traced run(s)",
+                np.array(rows) if rows else None,
+                _mean,
+                Hypothesis(upper=0.0),
+            )
+        ]
+
+
+# -- comparisons of the Figure 4 example (deterministic) --------------------------------------
+@dataclass(frozen=True)
+class PeakAtCap:
+    """Figure 4: the peak of ``quantities`` of each criterion and case lies at (or just past) a CAP time.
+
+    The peak may precede the nearest CAP by at most ``peak_tolerance_s`` and follow it by at
+    most the threshold named ``after`` (``peak_tolerance_s``: "at"; ``peak_just_past_s``: "at or
+    just past").
+    """
+
+    criteria: tuple[str, ...]
+    quantities: tuple[str, ...] = ("velocity",)
+    after: str = "peak_tolerance_s"
+
+    def tests(self, ev: Evidence, th: Mapping[str, float]) -> list[Test]:
+        hypothesis = Hypothesis(-th["peak_tolerance_s"], th[self.after])
+        tests = []
+        for criterion in self.criteria:
+            for case in FIG4_CASES:
+                for quantity in self.quantities:
+                    series = ev.fig04_series(criterion, case, quantity)
+                    if series is None or ev.cap_times is None:
+                        tests.append(_fixed(f"Fig. 4 {criterion} {case}: peak of {quantity} - CAP time", None, hypothesis))
+                        continue
+                    t, x = series
+                    t_peak, caps = float(t[np.argmax(x)]), np.asarray(ev.cap_times[case], dtype=float)
+                    offset = t_peak - float(caps[np.argmin(np.abs(caps - t_peak))])
+                    tests.append(_fixed(f"Fig. 4 {criterion} {case}: peak of {quantity} at {t_peak:g} s minus nearest CAP time", offset, hypothesis))
+        return tests
+
+
+@dataclass(frozen=True)
+class Fig4NeverFalls:
+    """Figure 4: the information of each criterion and case never decreases.
+
+    Statistic: :func:`largest_rise` of the negated series (its largest fall relative to its
+    range), below ``monotone_rel_tol``.
+    """
+
+    criteria: tuple[str, ...]
+
+    def tests(self, ev: Evidence, th: Mapping[str, float]) -> list[Test]:
+        tests = []
+        for criterion in self.criteria:
+            for case in FIG4_CASES:
+                series = ev.fig04_series(criterion, case, "information")
+                fall = None if series is None else largest_rise(-series[1])
+                tests.append(_fixed(f"Fig. 4 {criterion} {case}: largest fall of the information / its range", fall, Hypothesis(upper=th["monotone_rel_tol"])))
+        return tests
+
+
+@dataclass(frozen=True)
+class Fig4VelocityFalls:
+    """Figure 4: the information velocity of each criterion and case ends below its peak.
+
+    Statistic: ``1 - v_end / v_peak``, above ``monotone_rel_tol``.
+    """
+
+    criteria: tuple[str, ...]
+
+    def tests(self, ev: Evidence, th: Mapping[str, float]) -> list[Test]:
+        tests = []
+        for criterion in self.criteria:
+            for case in FIG4_CASES:
+                series = ev.fig04_series(criterion, case, "velocity")
+                fall = None if series is None else 1.0 - series[1][-1] / series[1].max()
+                tests.append(_fixed(f"Fig. 4 {criterion} {case}: 1 - final velocity / peak velocity", fall, Hypothesis(lower=th["monotone_rel_tol"])))
+        return tests
+
+
+@dataclass(frozen=True)
+class Fig4Cooperative:
+    """Figure 4: the cooperative information velocity is at least the single-UAV one at every time.
+
+    Statistic: the smallest ``v_cooperative - v_single`` over time relative to the largest
+    single-UAV velocity, above ``-monotone_rel_tol``.
+    """
+
+    criteria: tuple[str, ...]
+
+    def tests(self, ev: Evidence, th: Mapping[str, float]) -> list[Test]:
+        tests = []
+        for criterion in self.criteria:
+            single, both = ev.fig04_series(criterion, "single", "velocity"), ev.fig04_series(criterion, "cooperative", "velocity")
+            gap = None
+            if single is not None and both is not None:
+                common, i, j = np.intersect1d(single[0], both[0], return_indices=True)
+                gap = float(np.min(both[1][j] - single[1][i]) / single[1].max()) if len(common) else None
+            tests.append(_fixed(f"Fig. 4 {criterion}: min over time of (cooperative - single velocity) / peak single velocity", gap,
+                                Hypothesis(lower=-th["monotone_rel_tol"])))
+        return tests
+
+
+# -- claims ----------------------------------------------------------------------------------
+@dataclass(frozen=True)
 class Claim:
-    """One statement of the paper and the comparison that tests it."""
+    """One statement of the paper and the comparison that tests it.
+
+    Parameters
+    ----------
+    id : short stable name.
+    statement : what is measured, in this reproduction's terms.
+    quote : the paper's words it tests, verbatim (a sentence or the clause that states it).
+    source : section (and figure or table) of the quote.
+    comparison : the tests (``tests(evidence, thresholds) -> list[Test]``).
+    identity : empty for a result; otherwise the one-line reason the statement holds for any
+        data in the model (its tests then only check the code).
+    quantifier : ``ALL`` (every test must hold) or ``ANY`` (a statement about some case).
+    """
 
     id: str
     statement: str
+    quote: str
     source: str
-    kind: Any  # one of the claim kinds above: has ``tests(evidence, thresholds) -> list[Test]``
+    comparison: Comparison
+    identity: str = ""
+    quantifier: str = ALL
 
+    @property
+    def kind(self) -> str:
+        return IDENTITY if self.identity else RESULT
+
+
+def _between(scenario: str) -> Order:
+    return Order(scenario, "comp_s", NAV_LEGS, tuple(p for a in ADAPTIVE for p in (("Short", a), (a, "Long"))))
+
+
+_BETWEEN_QUOTES = {
+    "nav-fixed": (
+        "As expected, the short planning horizon uses the least amount of total processing, the long horizon uses the most, "
+        "and the adaptive approach falls between the two.", "Sec. V.A.1, Fig. 6",
+    ),
+    "nav-mahalanobis": ("The computational times vary as expected across the different planning horizons", "Sec. V.A.2, Fig. 7"),
+    "nav-info": (
+        "Like the previous two cases, the computational effort using the adaptive control horizon falls between the short "
+        "and long horizons.", "Sec. V.A.3, Fig. 8",
+    ),
+}  # fmt: skip
+_COOPERATIVE_QUOTE = (
+    "Likewise, for a given optimality criterion information is gained at a faster rate for cooperative estimation "
+    "compared to the single-vehicle case."
+)
+_NOT_ALWAYS_BETTER = tuple(p for a in ADAPTIVE for p in (("Short", a), ("Long", a)))  # fixed cost < adaptive cost
 
 #: The claims of the paper, in the order of the text.
 CLAIMS: tuple[Claim, ...] = (
     Claim(
-        "a-optimality-peaks-at-cap",
-        "A-optimality information velocity peaks at the closest approach point (BOT example).",
+        "information-never-decreases",
+        "Fig. 4: the D, A and E information of the single-UAV and cooperative cases never decreases.",
+        "As expected, information increases throughout the simulation (i.e. the information velocity is always positive)",
         "Sec. III, Fig. 4",
-        PeakAtCap("A"),
+        Fig4NeverFalls(CRITERIA),
+        identity="static target, Q = 0: eq. 23 adds a positive semi-definite bearing term each step, and det, trace and "
+        "lambda_min never decrease when one is added",
+    ),
+    Claim(
+        "cooperative-faster/A",
+        "Fig. 4: the cooperative A-optimality velocity is at least the single-UAV one at every time.",
+        _COOPERATIVE_QUOTE,
+        "Sec. III, Fig. 4",
+        Fig4Cooperative(("A",)),
+        identity="the A-velocity is the sum over UAVs of 1/(r^2 sigma^2): the second UAV only adds to it",
+    ),
+    Claim(
+        "cooperative-faster/D",
+        "Fig. 4: the cooperative D-optimality velocity is at least the single-UAV one at every time.",
+        _COOPERATIVE_QUOTE,
+        "Sec. III, Fig. 4",
+        Fig4Cooperative(("D",)),
+        identity="in 2-D a bearing term b b' raises det(I) by b' adj(I) b, and adj(I) = trace(I) 1 - I grows with I: "
+        "more information (a second UAV) never slows it",
+    ),
+    Claim(
+        "cooperative-faster/E",
+        "Fig. 4: the cooperative E-optimality velocity is at least the single-UAV one at every time.",
+        _COOPERATIVE_QUOTE,
+        "Sec. III, Fig. 4",
+        Fig4Cooperative(("E",)),
+    ),
+    Claim(
+        "information-rates-peak-at-cap",
+        "Fig. 4: the D, A and E information velocity and acceleration of both cases peak within "
+        "[-peak_tolerance_s, +peak_just_past_s] of the closest approach time.",
+        "In every case the information velocity and acceleration peak when the vehicles are at or just past the closest approach point",
+        "Sec. III, Fig. 4",
+        PeakAtCap(CRITERIA, ("velocity", "acceleration"), after="peak_just_past_s"),
+    ),
+    Claim(
+        "information-velocity-falls",
+        "Fig. 4: the D, A and E information velocity of both cases ends (150 s) below its peak; "
+        "'flattens' has no measure in the paper and is not tested beyond this.",
+        "In all cases the information velocity decreases after some point and the information metric flattens.",
+        "Sec. III, Fig. 4",
+        Fig4VelocityFalls(CRITERIA),
+    ),
+    Claim(
+        "a-optimality-peaks-at-cap",
+        "Fig. 4: the A-optimality information velocity peaks within peak_tolerance_s of the closest approach time.",
+        "the A-optimality criterion is intuitively the most appealing, since information velocity peaks at CAP",
+        "Sec. III, Fig. 4",
+        PeakAtCap(("A",)),
+        identity="the A-velocity is the sum over UAVs of 1/(r^2 sigma^2): it peaks at minimum range, whatever the prior",
     ),
     *(
         Claim(
             f"compute-between-short-and-long/{scenario}",
             f"{scenario}: the compute of each adaptive setting falls between Short and Long, on both legs.",
-            "Sec. V.A, VI",
-            Order(scenario, "comp_s", NAV_LEGS, tuple(p for a in ADAPTIVE for p in (("Short", a), (a, "Long")))),
+            quote,
+            source,
+            _between(scenario),
         )
-        for scenario in NAVIGATION
-    ),
-    Claim(
-        "long-short-compute-ratio",
-        "Long uses about 3.9 times the compute of Short (Table 2, both legs).",
-        "Sec. V.A.1, Table 2",
-        RatioNear("nav-fixed", "comp_s", NAV_LEGS, "Long", "Short", "table2", {"there": "comp_there", "back": "comp_back"}),
+        for scenario, (quote, source) in _BETWEEN_QUOTES.items()
     ),
     Claim(
         "long-cost-below-short",
-        "The long horizon achieves a lower final cost than the short horizon (fixed-radius obstacles).",
-        "Sec. V.A.1",
+        "nav-fixed: Long has a lower final cost than Short, on both legs.",
+        "Likewise, the long horizon achieves a better (lower) final cost than the short horizon.",
+        "Sec. V.A.1, Fig. 6",
         Order("nav-fixed", "cost", NAV_LEGS, (("Long", "Short"),)),
     ),
     Claim(
         "adaptive-cost-below-fixed",
-        "Each adaptive setting achieves a lower final cost than either fixed horizon (fixed-radius obstacles).",
-        "Sec. V.A.1, VI",
+        "nav-fixed: each adaptive setting has a lower final cost than Short and than Long, on both legs.",
+        "Surprisingly, the adaptive horizon achieves a better final cost than either fixed horizon.",
+        "Sec. V.A.1, Fig. 6, Sec. VI",
         Order("nav-fixed", "cost", NAV_LEGS, tuple(p for a in ADAPTIVE for p in ((a, "Short"), (a, "Long")))),
     ),
     Claim(
+        "adaptive-effect-tenfold-on-return",
+        "nav-fixed: the cost reduction of the adaptive settings (mean of Adapt0-3) from the fixed ones (mean of Short, "
+        "Long) is positive on the return leg and at least order_of_magnitude times the outbound one.",
+        "The adaptive horizon also has an order of magnitude better effect on the return leg compared to the outbound case",
+        "Sec. V.A.1, Fig. 6",
+        LegEffectRatio("nav-fixed", "cost", FIXED, ADAPTIVE, "there", "back", "order_of_magnitude", "table2",
+                       {"there": "cost_there", "back": "cost_back"}),
+    ),
+    Claim(
         "adaptive-horizon-longer-on-return",
-        "The adaptive planning horizon is short outbound (new, uncertain trees) and longer on the return leg.",
+        "nav-fixed: the mean planning horizon of Adapt1-3 is longer on the return leg than outbound.",
+        "On the return leg the uncertainty is constant (and low) so the planning horizon lengthens.",
         "Sec. V.A.1, Fig. 5",
         PairedLess("nav-fixed", ("Adapt1", "Adapt2", "Adapt3"), ("there", "mean_horizon_s"), ("back", "mean_horizon_s")),
     ),
     Claim(
+        "adapt3-return-anomaly",
+        "nav-fixed return leg: Adapt3 has a higher final cost than each other setting (Table 2: 69,109 vs 65,953-68,902).",
+        "The Adapt3 case on the return leg gives the only anamolous result for this scenario.",
+        "Sec. V.A.1, Table 2",
+        Order("nav-fixed", "cost", ("back",), tuple((s, "Adapt3") for s in FOREST_SETTINGS if s != "Adapt3")),
+    ),
+    Claim(
+        "mahalanobis-degrades-cost",
+        "The final cost with Mahalanobis obstacles is higher than with fixed-radius ones (mean over settings, each leg).",
+        "Thus the planner backtracks before moving forward, causing performance to degrade.",
+        "Sec. V.A.2, Fig. 7",
+        CrossScenario("cost", NAV_LEGS, FOREST_SETTINGS, "nav-mahalanobis", "nav-fixed"),
+    ),
+    Claim(
         "mahalanobis-outliers-skew",
-        "Dead-end backtracking with Mahalanobis obstacles skews cost and compute (mean-median gap larger than with fixed-radius obstacles).",
+        "Cost and compute are more skewed (mean-median gap) with Mahalanobis obstacles, with and without the "
+        "information cost, than with fixed-radius ones.",
+        "The presence of outliers due to this backtracking behavior skews the resulting distributions of computational time "
+        "and final trajectory cost.",
         "Sec. V.A.2-3, Figs. 7-8",
         SkewGap(("cost", "comp_s"), NAV_LEGS, FOREST_SETTINGS, ("nav-mahalanobis", "nav-info"), "nav-fixed"),
     ),
     Claim(
+        "mahalanobis-adaptive-not-always-better",
+        "nav-mahalanobis: for some adaptive setting, leg and fixed horizon the fixed horizon has the lower final cost.",
+        "the trajectory cost distributions do not always show improved performance for the adaptive cases",
+        "Sec. V.A.2, Fig. 7",
+        Order("nav-mahalanobis", "cost", NAV_LEGS, _NOT_ALWAYS_BETTER),
+        quantifier=ANY,
+    ),
+    Claim(
+        "info-adaptive-not-always-better",
+        "nav-info: for some adaptive setting, leg and fixed horizon the fixed horizon has the lower final cost.",
+        "the adaptive horizon does not always perform better than the fixed cases",
+        "Sec. V.A.3, Fig. 8",
+        Order("nav-info", "cost", NAV_LEGS, _NOT_ALWAYS_BETTER),
+        quantifier=ANY,
+    ),
+    Claim(
         "info-cost-degrades-navigation",
-        "Including the information cost degrades navigation performance (navigation + control cost higher than without it).",
+        "The navigation + control cost with the information cost (nav-info) is higher than without it "
+        "(nav-mahalanobis), mean over settings, each leg.",
+        "Table 4 shows that the navigation performance (navigation plus control costs only) degrades when the information "
+        "cost is included.",
         "Sec. V.A.3, Table 4",
         CrossScenario("cost", NAV_LEGS, FOREST_SETTINGS, "nav-info", "nav-mahalanobis"),
     ),
     Claim(
+        "exploration-error-monotone",
+        "Exploration traces: the mean landmark position error never rises by more than monotone_rel_tol of its range.",
+        "even though the error in the target locations is decreasing monotonically",
+        "Sec. V.B, Fig. 10",
+        TraceMonotone("exploration", "mean_error", rises=False),
+    ),
+    Claim(
         "exploration-error-decreases",
-        "Exploration reduces the error of the landmark position estimates.",
+        "Exploration: the final mean landmark error is below the initial one, each setting (weaker than monotone).",
+        "even though the error in the target locations is decreasing monotonically",
         "Sec. V.B, Fig. 10",
         PairedLess("exploration", FOREST_SETTINGS, ("explore", "final_mean_error_m"), ("explore", "initial_mean_error_m")),
     ),
     Claim(
         "exploration-info-cost-non-monotone",
-        "The exploration information cost is not monotonically decreasing.",
+        "Exploration traces: the information cost rises somewhere by more than monotone_rel_tol of its range.",
+        "Surprisingly, this cost is not monotonically decreasing",
         "Sec. V.B, Fig. 10",
         TraceMonotone("exploration", "info_cost", rises=True),
     ),
     Claim(
         "intercept-case1-intercepts",
-        "With the information cost only (Case1) the aircraft still intercepts the target.",
+        "Intercept Case1: the median closest approach is below intercept_cap_m.",
+        "the information cost only (Case1) still results in interception of the target",
         "Sec. V.C, Table 6",
         Threshold("intercept", "Case1", "intercept", "cap_m", "median", "intercept_cap_m", below=True),
     ),
     Claim(
+        "intercept-navigation-weight-straightens",
+        "Intercept traces: the total |heading change| of the flown path decreases from Case1 to Case2 to Case3 to Case4.",
+        "Increasing the navigation cost straightens the trajectory until it heads straight at the target (Case4)",
+        "Sec. V.C, Fig. 11",
+        TraceOrder("intercept", total_turn_rad, tuple(zip(INTERCEPT_CASES[1:], INTERCEPT_CASES[:-1]))),
+    ),
+    Claim(
         "intercept-case4-smallest-cap",
-        "Heading straight at the target (Case4) gives the closest approach.",
+        "Intercept: Case4 has a smaller closest approach than Case1, Case2 and Case3 (Table 6: 0.18 m vs 1.1-5.8 m).",
+        "until it heads straight at the target (Case4)",
         "Sec. V.C, Table 6",
-        Order("intercept", "cap_m", ("intercept",), (("Case4", "Case1"), ("Case4", "Case2"), ("Case4", "Case3"))),
+        Order("intercept", "cap_m", ("intercept",), tuple(("Case4", case) for case in INTERCEPT_CASES[:-1])),
     ),
     Claim(
         "intercept-case1-lower-covariance",
-        "Information gathering (Case1) ends with a smaller target covariance than heading straight at it (Case4).",
+        "Intercept: Case1 (information only) ends with a smaller trace(P_rel) of the target than Case4 (Table 6: 34 vs 159 m^2).",
+        "(Case4) with no information gathering maneuvers",
         "Sec. V.C, Table 6",
         Order("intercept", "trace_P_final_m2", ("intercept",), (("Case1", "Case4"),)),
     ),
     Claim(
+        "intercept-absolute-errors-diverge",
+        "Intercept traces: the absolute position errors of the aircraft and of the target estimate end above where they started.",
+        "this configuration causes the absolute position errors of the aircraft and target to diverge relatively quickly",
+        "Sec. V.C",
+        TraceChange("intercept", (aircraft_error, target_error), increases=True),
+    ),
+    Claim(
+        "intercept-relative-error-reduced",
+        "Intercept traces: the error of the estimated target-minus-aircraft position ends below where it started.",
+        "the relative position errors are still reduced by the SLAM filter during the run",
+        "Sec. V.C",
+        TraceChange("intercept", (relative_error,), increases=False),
+    ),
+    Claim(
+        "standoff-target-in-view",
+        "Standoff: the mean fraction of camera epochs with the target in view of either aircraft is above in_view_majority.",
+        "use of the information cost still keeps the target in view most of the time",
+        "Sec. V.D, Fig. 12",
+        Threshold("standoff", "Adapt", "standoff", "in_view_fraction", "mean", "in_view_majority", below=False),
+    ),
+    Claim(
         "standoff-horizon-short-early-long-late",
-        "In standoff tracking the planning horizon is short at the beginning and long once the estimate settles.",
+        "Standoff traces: the planning horizon is longer in the last early_late_fraction of the run than in the first.",
+        "The initial uncertainty decreases quickly so the planning horizon is short at the beginning of the run.",
         "Sec. V.D, Fig. 13",
         TraceLateVsEarly("standoff", "horizon_s", "snap_t"),
     ),
     Claim(
-        "standoff-target-in-view",
-        "The information cost keeps the target in view most of the time.",
-        "Sec. V.D, Fig. 12",
-        Threshold("standoff", "Adapt", "standoff", "in_view_fraction", "mean", "in_view_majority", below=False),
+        "standoff-info-cost-non-monotone",
+        "Standoff traces: the information cost rises somewhere by more than monotone_rel_tol of its range.",
+        "so the information cost does not monotonically decrease",
+        "Sec. V.D, Fig. 13",
+        TraceMonotone("standoff", "info_cost", rises=True),
+    ),
+    Claim(
+        "standoff-horizon-shrinks-out-of-view",
+        "Standoff traces: while the target is out of view of both aircraft the planning horizon is shorter than at the "
+        "last in-view epoch before (mean over such episodes).",
+        "Because the uncertainty grows when the target leaves the field of view, the planning horizon will shrink when this happens.",
+        "Sec. V.D, Fig. 13",
+        TraceNegative("standoff", horizon_change_out_of_view),
     ),
 )
 
 
-def combine(verdicts: Iterable[str]) -> str:
-    """Verdict of a claim from those of its tests."""
+def combine(verdicts: Iterable[str], quantifier: str = ALL) -> str:
+    """Verdict of a claim from those of its tests (every test must hold, or some test)."""
     verdicts = list(verdicts)
     if not verdicts or all(v == NOT_EVALUATED for v in verdicts):
         return NOT_EVALUATED
+    if quantifier == ANY:
+        if HOLDS in verdicts:
+            return HOLDS
+        return FAILS if all(v == FAILS for v in verdicts) else INCONCLUSIVE
     if FAILS in verdicts:
         return FAILS
     if all(v == HOLDS for v in verdicts):
@@ -566,12 +1033,43 @@ def combine(verdicts: Iterable[str]) -> str:
     return INCONCLUSIVE
 
 
+_EVIDENCE_LABEL = {HOLDS: "e.g.", FAILS: "fails", INCONCLUSIVE: "open", NOT_EVALUATED: "missing"}
+
+
+def evidence_line(tests: list[dict[str, Any]], verdict: str) -> str:
+    """One line: the tally of test verdicts and the first test with the claim's verdict."""
+    if not tests:
+        return "no tests"
+    counts = Counter(t["verdict"] for t in tests)
+    tally = ", ".join(f"{counts[v]} {v}" for v in (HOLDS, FAILS, INCONCLUSIVE, NOT_EVALUATED) if counts[v])
+    t = next((t for t in tests if t["verdict"] == verdict), tests[0])
+    if t["verdict"] == NOT_EVALUATED:
+        detail = f"{t['test']}: no data"
+    else:
+        interval = "" if t["ci_low"] == t["ci_high"] else f" [{format_number(t['ci_low'])}, {format_number(t['ci_high'])}]"
+        detail = f"{t['test']} = {format_number(t['estimate'])}{interval}, want {t['hypothesis']}, n = {t['n']}"
+        if t["note"]:
+            detail += f" ({t['note']})"
+    return f"{len(tests)} test(s): {tally}; {_EVIDENCE_LABEL[t['verdict']]}: {detail}"
+
+
 def evaluate(evidence: Evidence, bootstrap: Bootstrap, claims: Iterable[Claim] = CLAIMS, **thresholds: float) -> pd.DataFrame:
-    """One row per test (``level == "test"``) and per claim (``level == "claim"``) with its verdict."""
+    """One row per test (``level == "test"``) and per claim (``level == "claim"``) with its verdict.
+
+    An identity's claim row has the verdict ``identity``; its tests keep theirs (a check of the
+    code), summarised in the row's ``note`` and ``evidence``.
+    """
     rows = []
     for claim in claims:
-        tests = [test.evaluate(bootstrap, int(thresholds["min_samples"])) for test in claim.kind.tests(evidence, thresholds)]
-        common = {"claim": claim.id, "statement": claim.statement, "source": claim.source}
-        rows.append({**common, "level": "claim", "test": "", "n": sum(t["n"] for t in tests), "verdict": combine(t["verdict"] for t in tests), "note": ""})
-        rows.extend({**common, "level": "test", **test} for test in tests)
+        tests = [test.evaluate(bootstrap, int(thresholds["min_samples"])) for test in claim.comparison.tests(evidence, thresholds)]
+        checked = combine((t["verdict"] for t in tests), claim.quantifier)
+        common = {"claim": claim.id, "kind": claim.kind, "statement": claim.statement, "quote": claim.quote, "source": claim.source}
+        if claim.identity:
+            verdict, note = IDENTITY, f"code check: {checked}"
+            line = f"identity: {claim.identity}. Code check {evidence_line(tests, checked)}"
+        else:
+            verdict, note, line = checked, "", evidence_line(tests, checked)
+        n = sum(t["n"] for t in tests)
+        rows.append({**common, "level": "claim", "test": "", "n": n, "verdict": verdict, "note": note, "evidence": line})
+        rows.extend({**common, "level": "test", **test, "evidence": ""} for test in tests)
     return pd.DataFrame(rows, columns=COLUMNS)

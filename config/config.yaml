@@ -77,11 +77,12 @@ bootstrap:
 # Thresholds of the claims that are not numbers of the paper (arhc/claims.py).
 claims:
   intercept_cap_m: 10.0          # "intercepts the target": median closest approach below this
-  ratio_band: 1.5                # Long/Short compute ratio "matches 3.9": CI within [3.9/band, 3.9*band]
   peak_tolerance_s: 1.0          # "peaks at CAP": information-velocity peak within this of the CAP time
+  peak_just_past_s: 5.0          # "at or just past the closest approach point": a peak up to this after CAP (a tenth of the 50 s approach; the paper gives no number)
+  order_of_magnitude: 10.0       # "an order of magnitude better effect": a factor of 10
   in_view_majority: 0.5          # "target in view most of the time": mean in-view fraction above this
   early_late_fraction: 0.25      # standoff horizon: first vs last quarter of the run
-  monotone_rel_tol: 0.001        # an increase larger than this fraction of the range breaks monotonicity
+  monotone_rel_tol: 0.001        # an increase (decrease) larger than this fraction of the range breaks monotonicity; slack of the Fig. 4 checks
   min_samples: 5                 # a test over fewer seeds (or traced runs) is inconclusive whatever its interval
 
 # Inputs of the comparison with the paper.

@@ -31,7 +31,7 @@ rule claims:
         paper=repo(config["paper_values"]),
         traces=[path for scenario in SCENARIOS for path in trace_files(scenario)],
         trace_results=[path for scenario in SCENARIOS for path in trace_files(scenario, TRACE_RESULT)],
-        code=code("claims", "aggregate"),
+        code=code("claims", "aggregate", "results", "sensors", "dynamics", "bot"),
     output:
         report("results/claims.csv", caption="../report/claims.rst", category="Claims"),
     log:

@@ -148,11 +148,12 @@ properties:
   claims:
     type: object
     additionalProperties: false
-    required: [intercept_cap_m, ratio_band, peak_tolerance_s, in_view_majority, early_late_fraction, monotone_rel_tol, min_samples]
+    required: [intercept_cap_m, peak_tolerance_s, peak_just_past_s, order_of_magnitude, in_view_majority, early_late_fraction, monotone_rel_tol, min_samples]
     properties:
       intercept_cap_m: {type: number, exclusiveMinimum: 0}
-      ratio_band: {type: number, exclusiveMinimum: 1}
       peak_tolerance_s: {type: number, minimum: 0}
+      peak_just_past_s: {type: number, minimum: 0}
+      order_of_magnitude: {type: number, exclusiveMinimum: 1}
       in_view_majority: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
       early_late_fraction: {type: number, exclusiveMinimum: 0, maximum: 0.5}
       monotone_rel_tol: {type: number, minimum: 0}
