@@ -24,13 +24,14 @@ import pandas as pd
 
 from arhc.aggregate import format_number
 from arhc.outputs import write_text
-from arhc.claims import FAILS, HOLDS, INCONCLUSIVE, NOT_EVALUATED
+from arhc.claims import FAILS, HOLDS, IDENTITY, INCONCLUSIVE, NOT_EVALUATED, RESULT
 from arhc.manifest import FIGURES, TABLES
 from arhc.tolerance import UNCHECKED
 
 PACKAGES = ("arhc", "numpy", "scipy", "pandas", "matplotlib", "numba", "cvxpy", "clarabel", "filterpy", "pyyaml", "snakemake")
 SESSION_GAP_S = 60.0  # idle time [s] that separates two Snakemake invocations in the job records
 VERDICT_MARK = {HOLDS: "✅ holds", FAILS: "❌ does not hold", INCONCLUSIVE: "❔ inconclusive", NOT_EVALUATED: "– not evaluated"}
+IDENTITY_MARK = "🟰 identity"
 
 
 # -- environment -----------------------------------------------------------------------------
@@ -131,23 +132,46 @@ def _markdown_table(frame: pd.DataFrame) -> str:
 
 
 def claims_section(claims: pd.DataFrame) -> str:
+    """The claims: tallies of the results, one row per claim (the paper's words, kind, verdict,
+    evidence), then what each claim measures and every test."""
     summary = claims[claims["level"] == "claim"]
-    counts = summary["verdict"].value_counts()
+    results, identities = summary[summary["kind"] == RESULT], summary[summary["kind"] == IDENTITY]
+    counts = results["verdict"].value_counts()
+    checks = identities["note"].astype(str).str.removeprefix("code check: ").value_counts()
     out = ["## Claims of the paper\n"]
-    out.append(", ".join(f"{VERDICT_MARK[v]}: {int(counts.get(v, 0))}" for v in VERDICT_MARK) + "\n")
     out.append(
-        "Each claim is tested on the regenerated data: a statistic over seeds (paired: the same "
-        "forest and noise for every setting of a seed), its 95% percentile-bootstrap interval and "
-        "the hypothesis it should satisfy.  *Holds*: the whole interval satisfies it; *does not "
-        "hold*: the whole interval violates it; *inconclusive*: the interval straddles the "
-        "boundary, or the test rests on fewer than `claims.min_samples` seeds.  A claim holds when all "
-        "its tests hold and does not hold when any does not (definitions: `arhc/claims.py`).\n"
+        f"**{len(results)} results:** " + ", ".join(f"{VERDICT_MARK[v]}: {int(counts.get(v, 0))}" for v in VERDICT_MARK)
+        + f".  **{len(identities)} identities** of the model, not counted as results (their numerical check of the code: "
+        + (", ".join(f"{v}: {int(k)}" for v, k in checks.items()) or "none") + ").\n"
     )
-    table = summary[["claim", "statement", "source", "verdict"]].assign(verdict=lambda f: f["verdict"].map(VERDICT_MARK))
+    out.append(
+        "Each claim quotes the sentence of the paper it tests and is tested on the regenerated data: a statistic over seeds "
+        "(paired: the same forest and noise for every setting of a seed) or traced runs, its 95% percentile-bootstrap "
+        "interval and the hypothesis it should satisfy.  *Holds*: the whole interval satisfies it; *does not hold*: the "
+        "whole interval violates it; *inconclusive*: the interval straddles the boundary, or the test rests on fewer than "
+        "`claims.min_samples` seeds.  A claim holds when all its tests hold and does not hold when any does not (a claim "
+        "about *some* case: when any holds, and when none does).  An *identity* is true for any data in the model (the "
+        "reason is given); its tests only check the code.  Definitions: `arhc/claims.py`.\n"
+    )
+
+    table = pd.DataFrame(
+        {
+            "claim": summary["claim"],
+            "the paper says": [f"“{q}” ({s})" for q, s in zip(summary["quote"], summary["source"])],
+            "kind": summary["kind"],
+            "verdict": [IDENTITY_MARK if v == IDENTITY else VERDICT_MARK[v] for v in summary["verdict"]],
+            "evidence": summary["evidence"],
+        }
+    )
     out.append(_markdown_table(table))
-    out.append("\n<details><summary>Every test</summary>\n")
-    tests = claims[claims["level"] == "test"][["claim", "test", "estimate", "ci_low", "ci_high", "hypothesis", "n", "verdict", "note"]]
-    tests = tests.assign(note=tests["note"].astype(object).where(tests["note"].notna(), ""))
+    out.append("\n<details><summary>What each claim measures</summary>\n")
+    out.append("\n" + "\n".join(f"- **{c}**: {s}" for c, s in zip(summary["claim"], summary["statement"])) + "\n\n</details>\n")
+    out.append("\n<details><summary>Every test (of an identity: a check of the code)</summary>\n")
+    tests = claims[claims["level"] == "test"]
+    tests = tests.assign(
+        note=tests["note"].astype(object).where(tests["note"].notna(), ""),
+        verdict=tests["verdict"].where(tests["kind"] != IDENTITY, "code check: " + tests["verdict"].astype(str)),
+    )[["claim", "test", "estimate", "ci_low", "ci_high", "hypothesis", "n", "verdict", "note"]]
     out.append("\n" + _markdown_table(tests) + "\n</details>\n")
     return "\n".join(out)
 

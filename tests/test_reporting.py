@@ -34,9 +34,10 @@ def test_write_index_has_every_section(tmp_path) -> None:
     params.write_text('{"Short": {"n_trees": 100, "weights": {"w_u0": 0.5}}}')
     claims = pd.DataFrame(
         [
-            {"claim": "c1", "level": "claim", "test": "", "statement": "s", "source": "Sec. V", "verdict": "holds", "n": 3},
-            {"claim": "c1", "level": "test", "test": "t", "statement": "s", "source": "Sec. V", "estimate": -1.0,
-             "ci_low": -2.0, "ci_high": -0.5, "hypothesis": "< 0", "n": 3, "verdict": "holds", "note": ""},
+            {"claim": "c1", "level": "claim", "kind": "result", "test": "", "statement": "s", "quote": "q", "source": "Sec. V",
+             "verdict": "holds", "n": 3, "note": "", "evidence": "1 test(s): 1 holds"},
+            {"claim": "c1", "level": "test", "kind": "result", "test": "t", "statement": "s", "quote": "q", "source": "Sec. V",
+             "estimate": -1.0, "ci_low": -2.0, "ci_high": -0.5, "hypothesis": "< 0", "n": 3, "verdict": "holds", "note": ""},
         ]
     )
     claims.to_csv(tmp_path / "claims.csv", index=False)
@@ -57,6 +58,7 @@ def test_write_index_has_every_section(tmp_path) -> None:
                     "## Figures 4-13", "## Runs per scenario", "## Assumptions", "## Run"):
         assert heading in text
     assert "**1 outside their tolerance**" in text and "table2.Short.a" in text
+    assert "| c1 | “q” (Sec. V) | result | ✅ holds | 1 test(s): 1 holds |" in text
     assert "### Figure 6. Navigation with fixed-radius obstacles (nav-fixed)\n\n![fig06](figures/fig06.png)\n\nFinal trajectory cost" in text
     assert "### Table 2. Adaptive parameters" in text
     assert "- an assumption" in text and "| n_trees | 100 | config |" in text
