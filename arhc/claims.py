@@ -184,7 +184,7 @@ class Test:
             estimate = low = high = float(self.statistic(np.asarray(self.data, dtype=float)[None])[0])
         verdict = self.hypothesis.verdict(low, high)
         if self.resample and len(self.data) < min_samples and verdict != NOT_EVALUATED:
-            row["note"] = f"only {len(self.data)} sample(s) < min_samples {min_samples}; interval alone says: {verdict}"
+            row["note"] = f"n < min_samples {min_samples}; interval alone says: {verdict}"
             verdict = INCONCLUSIVE
         return {**row, "estimate": estimate, "ci_low": low, "ci_high": high, "n": len(self.data), "verdict": verdict}
 
@@ -758,15 +758,17 @@ def _between(scenario: str) -> Order:
     return Order(scenario, "comp_s", NAV_LEGS, tuple(p for a in ADAPTIVE for p in (("Short", a), (a, "Long"))))
 
 
-_BETWEEN_QUOTES = {
+_BETWEEN_QUOTES = {  # scenario -> (quote, source)
     "nav-fixed": (
-        "As expected, the short planning horizon uses the least amount of total processing, the long horizon uses the most, "
-        "and the adaptive approach falls between the two.", "Sec. V.A.1, Fig. 6",
+        ("As expected, the short planning horizon uses the least amount of total processing, the long horizon uses the "
+         "most, and the adaptive approach falls between the two."),
+        "Sec. V.A.1, Fig. 6",
     ),
     "nav-mahalanobis": ("The computational times vary as expected across the different planning horizons", "Sec. V.A.2, Fig. 7"),
     "nav-info": (
-        "Like the previous two cases, the computational effort using the adaptive control horizon falls between the short "
-        "and long horizons.", "Sec. V.A.3, Fig. 8",
+        ("Like the previous two cases, the computational effort using the adaptive control horizon falls between the "
+         "short and long horizons."),
+        "Sec. V.A.3, Fig. 8",
     ),
 }  # fmt: skip
 _COOPERATIVE_QUOTE = (
@@ -1036,13 +1038,20 @@ def combine(verdicts: Iterable[str], quantifier: str = ALL) -> str:
 _EVIDENCE_LABEL = {HOLDS: "e.g.", FAILS: "fails", INCONCLUSIVE: "open", NOT_EVALUATED: "missing"}
 
 
-def evidence_line(tests: list[dict[str, Any]], verdict: str) -> str:
-    """One line: the tally of test verdicts and the first test with the claim's verdict."""
+def evidence_line(tests: list[dict[str, Any]], verdict: str, detail_if_holds: bool = True) -> str:
+    """One line: the tally of test verdicts and the first test with the claim's verdict.
+
+    ``detail_if_holds=False`` leaves the test out when every test holds (an identity's check).
+    """
     if not tests:
         return "no tests"
     counts = Counter(t["verdict"] for t in tests)
     tally = ", ".join(f"{counts[v]} {v}" for v in (HOLDS, FAILS, INCONCLUSIVE, NOT_EVALUATED) if counts[v])
-    t = next((t for t in tests if t["verdict"] == verdict), tests[0])
+    if verdict == HOLDS and not detail_if_holds:
+        return f"{len(tests)} test(s): {tally}"
+    # an open claim is best shown by a test whose interval alone already says "does not hold"
+    ranked = sorted(tests, key=lambda t: not (t["verdict"] == INCONCLUSIVE and t["note"].endswith(FAILS)))
+    t = next((t for t in ranked if t["verdict"] == verdict), tests[0])
     if t["verdict"] == NOT_EVALUATED:
         detail = f"{t['test']}: no data"
     else:
@@ -1066,7 +1075,7 @@ def evaluate(evidence: Evidence, bootstrap: Bootstrap, claims: Iterable[Claim] =
         common = {"claim": claim.id, "kind": claim.kind, "statement": claim.statement, "quote": claim.quote, "source": claim.source}
         if claim.identity:
             verdict, note = IDENTITY, f"code check: {checked}"
-            line = f"identity: {claim.identity}. Code check {evidence_line(tests, checked)}"
+            line = f"identity: {claim.identity}. Code check, {evidence_line(tests, checked, detail_if_holds=False)}"
         else:
             verdict, note, line = checked, "", evidence_line(tests, checked)
         n = sum(t["n"] for t in tests)
