@@ -1,0 +1,148 @@
+"""cProfile of whole runs, with a breakdown of where the CPU goes (docs/design.md#cost-structure).
+
+    OPENBLAS_NUM_THREADS=1 python benchmarks/profile_runs.py                       # the two default runs
+    python benchmarks/profile_runs.py --run exploration Adapt1 1 --run nav-fixed Long 0 --top 15
+
+Runs each (scenario, setting, seed) once untimed (warm-up: imports, numba cache, first calls),
+then all of them under one ``cProfile.Profile``, and prints the top functions by ``tottime``
+and by ``cumtime`` and a breakdown by component, as fractions of the profiled time:
+
+* planner: scipy's SLSQP wrapper (Python), the SLSQP core (compiled), our objective and
+  constraint callbacks (Python), the numba cost kernels, the random search (candidates,
+  batch kernel, distinct starts), the rest of ``plan`` and the problem construction;
+* SLAM predict / update (vision epoch: camera, update, information-velocity estimate);
+* the per-step loop (truth, IMU, clearance, flown costs);
+* other (building the world and the loop).
+
+numba dispatchers report their calls to an active profiler under the Python function's name
+and line, so the compiled kernels appear as ``costs.py:...(_terms)`` etc.
+"""
+
+from __future__ import annotations
+
+import argparse
+import cProfile
+import io
+import os
+import pstats
+
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+from arhc import costs, slam  # noqa: E402
+from arhc.missions import run_scenario  # noqa: E402
+
+KERNELS = {
+    costs: ("_rollout_with_jacobian", "_terms", "_batch_kernel", "_chain_rule", "_constraint_kernel"),
+    slam: ("_vehicle_transform",),
+}
+
+
+def _matches(key: tuple[str, int, str], file_part: str, name: str) -> bool:
+    return key[0].replace(os.sep, "/").endswith(file_part) and key[2] == name
+
+
+def breakdown(stats: pstats.Stats) -> list[tuple[str, float]]:
+    """Components and their CPU seconds (cumtimes of entry points, with subtractions)."""
+    raw = stats.stats  # key -> (cc, nc, tt, ct, callers)
+
+    def cum(file_part: str, name: str) -> float:
+        return sum(v[3] for k, v in raw.items() if _matches(k, file_part, name))
+
+    def tot(file_part: str, name: str) -> float:
+        return sum(v[2] for k, v in raw.items() if _matches(k, file_part, name))
+
+    def edge(callee: tuple[str, str], caller: tuple[str, str]) -> float:
+        """cumtime of ``callee`` when called from ``caller``."""
+        total = 0.0
+        for k, v in raw.items():
+            if _matches(k, *callee):
+                total += sum(e[3] for ck, e in v[4].items() if _matches(ck, *caller))
+        return total
+
+    total = cum("arhc/missions.py", "run_scenario")
+    kernels = {name: cum(module.__name__.replace(".", "/") + ".py", name) for module, names in KERNELS.items() for name in names}
+    plan = cum("arhc/planner.py", "plan")
+    replan = cum("arhc/simulation.py", "_replan")
+    minimize = cum("scipy/optimize/_minimize.py", "minimize")
+    core = tot("scipy/optimize/_slsqp_py.py", "slsqp") + sum(
+        v[2] for k, v in raw.items() if k[0] == "~" and "slsqp" in k[2] and "minimize" not in k[2]
+    )
+    callbacks = sum(v[3] for k, v in raw.items() if _matches(k, "arhc/planner.py", "<lambda>"))
+    # kernel time under the callbacks: through linearise / evaluate / safety_constraints called by at / constraints
+    under = 0.0
+    for via in ("linearise", "evaluate", "safety_constraints"):
+        whole = cum("arhc/costs.py", via)
+        from_callbacks = edge(("arhc/costs.py", via), ("arhc/planner.py", "at")) + edge(
+            ("arhc/costs.py", via), ("arhc/planner.py", "constraints")
+        )
+        if whole > 0:
+            inner = sum(edge(("arhc/costs.py", k), ("arhc/costs.py", via)) for k in KERNELS[costs])
+            under += inner * from_callbacks / whole
+    search_generation = cum("arhc/planner.py", "candidate_sequences")
+    search_batch = cum("arhc/costs.py", "evaluate_batch")
+    search_starts = cum("arhc/planner.py", "distinct_starts")
+    planner_kernels = sum(v for k, v in kernels.items() if k != "_vehicle_transform")
+    other_kernels = planner_kernels - under - kernels["_batch_kernel"]
+    predict = cum("arhc/slam.py", "predict")
+    vision = cum("arhc/simulation.py", "_vision")
+    update = cum("arhc/slam.py", "update")
+    fly = cum("arhc/simulation.py", "fly_leg")
+    flown_info = edge(("arhc/simulation.py", "information_cost"), ("arhc/simulation.py", "fly_leg"))
+    rows = [
+        ("planner: scipy SLSQP wrapper (Python)", minimize - callbacks - core),
+        ("planner: SLSQP core (compiled)", core),
+        ("planner: our callbacks, Python part", callbacks - under),
+        ("planner: numba kernels under the callbacks", under),
+        ("planner: numba kernels elsewhere in plan (final evaluate, scale)", other_kernels),
+        ("planner: random search, candidate generation", search_generation),
+        ("planner: random search, batch kernel", kernels["_batch_kernel"]),
+        ("planner: random search, distinct starts", search_starts),
+        ("planner: rest of plan()", plan - minimize - search_generation - search_batch - search_starts - other_kernels),
+        ("planner: problem construction (_replan - plan)", replan - plan),
+        ("SLAM predict (kernel %.0f%%)" % (100 * kernels["_vehicle_transform"] / max(predict, 1e-12)), predict),
+        ("SLAM update", update),
+        ("vision epoch besides the update (camera, rate)", vision - update),
+        ("flown information cost (2 Hz)", flown_info),
+        ("per-step loop: truth, IMU, clearance, costs", fly - replan - predict - vision - flown_info),
+        ("other (world, loop set-up, standoff)", total - fly),
+    ]
+    return [("total profiled", total)] + rows
+
+
+def table(profiler: cProfile.Profile, key: str, top: int) -> str:
+    buffer = io.StringIO()
+    pstats.Stats(profiler, stream=buffer).strip_dirs().sort_stats(key).print_stats(top)
+    lines = buffer.getvalue().splitlines()
+    start = next(i for i, line in enumerate(lines) if line.strip().startswith("ncalls"))
+    return "\n".join(lines[start : start + top + 1])
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--run", nargs=3, action="append", metavar=("SCENARIO", "SETTING", "SEED"))
+    parser.add_argument("--top", type=int, default=15)
+    parser.add_argument("--dump", help="write the raw profile here (pstats format)")
+    args = parser.parse_args()
+    runs = [(s, c, int(seed)) for s, c, seed in (args.run or [("exploration", "Adapt1", 1), ("nav-fixed", "Long", 0)])]
+    for run in runs:
+        run_scenario(*run)  # warm-up
+    profiler = cProfile.Profile()
+    profiler.enable()
+    for run in runs:
+        run_scenario(*run)
+    profiler.disable()
+    stats = pstats.Stats(profiler)
+    if args.dump:
+        stats.dump_stats(args.dump)
+    print(f"runs: {runs}")
+    print(f"\ntop {args.top} by tottime\n" + table(profiler, "tottime", args.top))
+    print(f"\ntop {args.top} by cumtime\n" + table(profiler, "cumulative", args.top))
+    rows = breakdown(stats)
+    total = rows[0][1]
+    print("\nbreakdown (share of profiled CPU)")
+    for name, seconds in rows:
+        print(f"  {name:66s} {seconds:7.3f} s {100 * seconds / total:5.1f} %")
+
+
+if __name__ == "__main__":
+    main()
