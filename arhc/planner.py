@@ -35,7 +35,6 @@ import functools
 import time
 from dataclasses import dataclass, replace
 
-import cvxpy as cp
 import numpy as np
 import scipy.optimize
 from numpy.typing import ArrayLike, NDArray
@@ -359,6 +358,8 @@ class _ConvexSubproblem:
     """
 
     def __init__(self, n_stages: int, n_rows: int) -> None:
+        import cvxpy as cp  # here, not at module level: only this backend needs it (~0.6 s of imports per process)
+
         self.n_rows = n_rows
         self.step = cp.Variable(n_stages)
         self.slack = cp.Variable(n_rows, nonneg=True)
@@ -375,6 +376,8 @@ class _ConvexSubproblem:
 
     def solve(self) -> tuple[NDArray[np.float64], NDArray[np.float64]] | None:
         """The optimal step and the barrier rows' multipliers, or ``None`` on a solver failure."""
+        import cvxpy as cp
+
         try:
             self.problem.solve(solver=cp.CLARABEL)
         except cp.error.SolverError:
