@@ -70,7 +70,6 @@ from functools import lru_cache
 
 import numba
 import numpy as np
-from filterpy.kalman import MerweScaledSigmaPoints
 from numpy.typing import ArrayLike, NDArray
 
 from arhc.dynamics import wrap_angle
@@ -95,9 +94,14 @@ def _unscented_weights(n: int) -> tuple[float, float, float]:
     the scaled UT's ``sum_j Wc_j (Z_j - zbar)(Z_j - zbar)^T``.
     """
     alpha = min(1.0, np.sqrt(SIGMA_SPREAD_SQ / n))
-    points = MerweScaledSigmaPoints(n, alpha=alpha, beta=2.0, kappa=0.0)
-    spread = float(np.sqrt(alpha**2 * (n + points.kappa)))
-    return spread, float(points.Wm[1]), float(points.Wc[0] - points.Wm[0] - 1.0)
+    beta, kappa = 2.0, 0.0
+    # filterpy's MerweScaledSigmaPoints weights, operation for operation (tests/test_slam.py
+    # compares); not imported, as filterpy imports scipy.stats (~0.3 s per process).
+    lambda_ = alpha**2 * (n + kappa) - n
+    wm_0 = lambda_ / (n + lambda_)
+    wc_0 = lambda_ / (n + lambda_) + (1 - alpha**2 + beta)
+    spread = float(np.sqrt(alpha**2 * (n + kappa)))
+    return spread, float(0.5 / (n + lambda_)), float(wc_0 - wm_0 - 1.0)
 
 
 def _sigma_offsets(chol: NDArray[np.float64], spread: float) -> NDArray[np.float64]:

@@ -8,7 +8,7 @@ from scipy.stats import chi2
 
 from arhc.dynamics import step, wrap_angle
 from arhc.sensors import Camera, Imu, ImuSimulator, unicycle_specific_force
-from arhc.slam import BearingSlam, bearing_sigmas, propagate_vehicle, vehicle_prior_covariance
+from arhc.slam import SIGMA_SPREAD_SQ, BearingSlam, _unscented_weights, bearing_sigmas, propagate_vehicle, vehicle_prior_covariance
 from arhc.world import make_forest, seed_streams
 
 SPEED, DT = 10.0, 0.05
@@ -96,6 +96,16 @@ def _process_noise(slam: BearingSlam) -> np.ndarray:
     q[[5, 6, 7], [5, 6, 7]] = np.array([imu.accel_bias_walk, imu.accel_bias_walk, imu.gyro_bias_walk]) ** 2 * DT
     q[2, 2] = slam.heading_stabilising_noise**2 * DT
     return q
+
+
+@pytest.mark.parametrize("n", [1, 2, 3, 5, 11, 13, 47, 208, 399])
+def test_unscented_weights_are_filterpys_bit_for_bit(n):
+    alpha = min(1.0, np.sqrt(SIGMA_SPREAD_SQ / n))
+    points = MerweScaledSigmaPoints(n, alpha=alpha, beta=2.0, kappa=0.0)
+    spread, w, gamma = _unscented_weights(n)
+    assert spread == float(np.sqrt(alpha**2 * n))
+    assert w == float(points.Wm[1])
+    assert gamma == float(points.Wc[0] - points.Wm[0] - 1.0)
 
 
 def test_predict_equals_the_unscented_transform_of_vehicle_and_full_state():
