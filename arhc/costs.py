@@ -35,6 +35,7 @@ stages x 50 obstacles, against ~100 us for the same in numpy.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Callable
 
 import numba
 import numpy as np
@@ -508,6 +509,58 @@ def _constraint_kernel(positions, jacobian, stage, obstacle, safe_positions, saf
         for i in range(k + 1):
             jac[m, i] = gx * jacobian[k, 0, i] + gy * jacobian[k, 1, i]
     return values, jac
+
+
+@numba.njit(cache=True)
+def _constrained_form_kernel(
+    u, pose, speed, ts, goal, has_goal, goal_radius_sq, w_u, w_nav, w_goal, w_safe,
+    safe_positions, safe_shapes, r_barrier_sq,
+    info_positions, info_prior, info_scale, info_constant, sigma_sq, max_range, half_fov,
+    stage, obstacle, barrier_positions, barrier_shapes, barrier_r_sq, scale, margin,
+):  # fmt: skip
+    """One point of :func:`constrained_form`: the kernels of ``linearise``, ``evaluate`` and
+    ``safety_constraints`` in one call, with the same floating-point operations in the same order."""
+    n = u.shape[0]
+    positions, headings, jacobian = _rollout_with_jacobian(pose, u, speed, ts)
+    parts, grad_p = np.empty(4), np.empty((n, 2))
+    _terms(
+        u, positions, headings, goal, has_goal, goal_radius_sq, w_u, w_nav, w_goal, w_safe,
+        safe_positions, safe_shapes, r_barrier_sq,
+        info_positions, info_prior, info_scale, info_constant, sigma_sq, max_range, half_fov,
+        parts, grad_p,
+    )  # fmt: skip
+    grad = _chain_rule(u, w_u, grad_p, jacobian)
+    cost = (((parts[0] + parts[1]) + parts[2]) + parts[3]) * scale  # CostBreakdown.total, then the scale
+    for i in range(n):
+        grad[i] = grad[i] * scale
+    values, jac = _constraint_kernel(positions, jacobian, stage, obstacle, barrier_positions, barrier_shapes, barrier_r_sq)
+    for m in range(values.shape[0]):
+        values[m] = values[m] - margin
+    return cost, grad, values, jac
+
+
+def constrained_form(
+    smooth: CostModel, model: CostModel, stage: NDArray[np.int64], obstacle: NDArray[np.int64], scale: float, margin: float
+) -> Callable[[NDArray[np.float64]], tuple[float, NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]]:
+    """Evaluator of the barrier-constrained problem at one sequence ``u`` (float64, ``(N,)``).
+
+    Returns ``scale * J`` of ``smooth`` (the model without the barrier), its gradient, the
+    constraints ``safety_constraints(model, ...) - margin`` for the ``(stage, obstacle)`` pairs
+    and their Jacobian, bit for bit what ``evaluate(smooth, u)`` times ``scale`` and
+    ``safety_constraints(model, linearise(model, u), stage, obstacle)`` give, in one compiled
+    call (the optimiser asks for all four at every point it visits).
+    """
+    if smooth.n_stages != model.n_stages or np.any(smooth.pose != model.pose):
+        raise ValueError("smooth and model must describe the same re-plan")
+    arguments = (
+        smooth.pose, smooth.speed, smooth.ts, *_model_arguments(smooth),
+        stage, obstacle, model.safe_positions, model.safe_shapes, model.r_barrier_sq, float(scale), float(margin),
+    )  # fmt: skip
+
+    def at(u: NDArray[np.float64]):
+        return _constrained_form_kernel(u, *arguments)
+
+    return at
 
 
 @dataclass(frozen=True)

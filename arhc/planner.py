@@ -44,6 +44,7 @@ from arhc.costs import (
     CostModel,
     PlanningProblem,
     Weights,
+    constrained_form,
     constraint_curvature,
     control_navigation_hessian,
     evaluate,
@@ -310,34 +311,26 @@ def _curvature_scale(model: CostModel, u: NDArray[np.float64]) -> float:
 def _solve_slsqp(
     model: CostModel, initial: NDArray[np.float64], max_iterations: int | None, tolerance: float
 ) -> tuple[NDArray[np.float64], bool, int, str]:
-    smooth = _without_safety(model)
     stage, obstacle = model.reachable_pairs()
     scale = _curvature_scale(model, initial)
-    memo: dict[str, object] = {}
+    form = constrained_form(_without_safety(model), model, stage, obstacle, scale, BARRIER_MARGIN)
+    last: list = [None, None]
 
-    def at(u: NDArray[np.float64]) -> dict[str, object]:
-        # SLSQP asks for f, grad, g and jac at the same point separately: compute once.
+    def at(u: NDArray[np.float64]) -> tuple:
+        # SLSQP asks for f, grad, g and jac at the same point separately: compute them once.
         key = u.tobytes()
-        if memo.get("key") != key:
-            lin = linearise(model, u)
-            cost, grad, _ = evaluate(smooth, u, lin)
-            memo.update(key=key, lin=lin, cost=cost * scale, grad=grad * scale, cons=None)
-        return memo
-
-    def constraints(u: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-        state = at(u)
-        if state["cons"] is None:
-            state["cons"] = safety_constraints(model, state["lin"], stage, obstacle)
-        return state["cons"]
+        if key != last[0]:
+            last[0], last[1] = key, form(u)
+        return last[1]
 
     options = {"maxiter": 100 if max_iterations is None else max_iterations, "ftol": tolerance}
-    barrier = {"type": "ineq", "fun": lambda u: constraints(u)[0] - BARRIER_MARGIN, "jac": lambda u: constraints(u)[1]}
+    barrier = {"type": "ineq", "fun": lambda u: at(u)[2], "jac": lambda u: at(u)[3]}
     cons = [barrier] if len(stage) else []
     try:
         result = scipy.optimize.minimize(
-            lambda u: at(u)["cost"],
+            lambda u: at(u)[0],
             initial,
-            jac=lambda u: at(u)["grad"],
+            jac=lambda u: at(u)[1],
             method="SLSQP",
             bounds=scipy.optimize.Bounds(-model.omega_max, model.omega_max),
             constraints=cons,

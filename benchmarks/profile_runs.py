@@ -32,7 +32,7 @@ from arhc import costs, slam  # noqa: E402
 from arhc.missions import run_scenario  # noqa: E402
 
 KERNELS = {
-    costs: ("_rollout_with_jacobian", "_terms", "_batch_kernel", "_chain_rule", "_constraint_kernel"),
+    costs: ("_rollout_with_jacobian", "_terms", "_batch_kernel", "_chain_rule", "_constraint_kernel", "_constrained_form_kernel"),
     slam: ("_vehicle_transform",),
 }
 
@@ -76,8 +76,9 @@ def breakdown(stats: pstats.Stats) -> list[tuple[str, float]]:
             ("arhc/costs.py", via), ("arhc/planner.py", "constraints")
         )
         if whole > 0:
-            inner = sum(edge(("arhc/costs.py", k), ("arhc/costs.py", via)) for k in KERNELS[costs])
+            inner = sum(edge(("arhc/costs.py", k), ("arhc/costs.py", via)) for k in KERNELS[costs] if k in kernels)
             under += inner * from_callbacks / whole
+    under += kernels.get("_constrained_form_kernel", 0.0)  # the fused callback kernel (all under the callbacks)
     search_generation = cum("arhc/planner.py", "candidate_sequences")
     search_batch = cum("arhc/costs.py", "evaluate_batch")
     search_starts = cum("arhc/planner.py", "distinct_starts")

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from arhc.costs import (
+    constrained_form,
     CostModel,
     PlanningProblem,
     Weights,
@@ -132,6 +133,30 @@ def test_single_and_batch_evaluators_match_the_equations_written_out() -> None:
         assert np.allclose(parts, expected, rtol=1e-12, atol=1e-12)
         assert np.allclose([getattr(breakdown, t) for t in TERMS], expected, rtol=1e-12, atol=1e-12)
         assert breakdown.total == pytest.approx(expected.sum(), rel=1e-12)
+
+
+@pytest.mark.parametrize("safety", ["fixed", "mahalanobis"])
+def test_constrained_form_is_evaluate_and_safety_constraints_bit_for_bit(safety: str) -> None:
+    rng = np.random.default_rng(9)
+    for _ in range(10):
+        problem = forest_problem(rng, weights=Weights(w_info0=0.3))
+        if safety == "mahalanobis":
+            a = rng.uniform(0.5, 2.0, (len(problem.obstacles), 2))
+            shapes = np.einsum("mi,ij->mij", 1.0 / a**2, np.eye(2))
+            problem = replace(problem, shapes=shapes, r_barrier=1.0)
+        model = CostModel.from_problem(problem)
+        smooth = replace(model, safe_positions=np.zeros((0, 2)), safe_shapes=np.zeros((0, 2, 2)), safe_extent=np.zeros(0))
+        stage, obstacle = model.reachable_pairs()
+        scale, margin = rng.uniform(0.1, 10.0), 1e-6
+        form = constrained_form(smooth, model, stage, obstacle, scale, margin)
+        for u in rng.uniform(-1.0, 1.0, (5, problem.n_stages)):
+            cost, grad, values, jac = form(u)
+            expected_cost, expected_grad, _ = evaluate(smooth, u)
+            expected_values, expected_jac = safety_constraints(model, linearise(model, u), stage, obstacle)
+            assert cost == expected_cost * scale
+            assert np.array_equal(grad, expected_grad * scale)
+            assert np.array_equal(values, expected_values - margin)
+            assert np.array_equal(jac, expected_jac)
 
 
 def test_pruning_far_obstacles_leaves_the_cost_unchanged() -> None:
