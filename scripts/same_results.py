@@ -13,13 +13,14 @@ and the JSON results are compared key by key, ignoring the timing keys (``comp_s
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import os
 import subprocess
 import sys
 import tempfile
 from pathlib import Path
-from typing import Any
+from typing import Any, Iterator
 
 ROOT = Path(__file__).resolve().parent.parent
 TIMING_KEYS = {"comp_s", "wall_s"}
@@ -67,11 +68,26 @@ def differences(old: Any, new: Any, where: str, allow_new: bool) -> list[str]:
     return [] if old == new else [f"{where}: {old!r} -> {new!r}"]
 
 
+def tree_env(tree: Path) -> dict[str, str]:
+    """Environment of a process importing ``arhc`` from ``tree``, with one BLAS thread."""
+    return {**os.environ, "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1", "PYTHONPATH": str(tree)}
+
+
+@contextlib.contextmanager
+def base_worktree(revision: str, scratch: Path) -> Iterator[Path]:
+    """``revision`` checked out in a temporary git worktree under ``scratch`` (removed afterwards)."""
+    tree = scratch / "base"
+    subprocess.run(["git", "-C", str(ROOT), "worktree", "add", "--detach", "-q", str(tree), revision], check=True)
+    try:
+        yield tree
+    finally:
+        subprocess.run(["git", "-C", str(ROOT), "worktree", "remove", "--force", str(tree)], check=True)
+
+
 def run_tree(tree: Path, out: Path, scenarios: list[str], seeds: list[int]) -> None:
     out.mkdir(parents=True, exist_ok=True)
-    env = {**os.environ, "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1", "PYTHONPATH": str(tree)}
     subprocess.run([sys.executable, "-c", RUNNER, str(tree), str(out), json.dumps(scenarios), json.dumps(seeds)],
-                   check=True, env=env, cwd=tree)
+                   check=True, env=tree_env(tree), cwd=tree)
 
 
 def main() -> int:
@@ -82,13 +98,9 @@ def main() -> int:
     parser.add_argument("--allow-new-keys", action="store_true", help="accept keys only the new code writes")
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as scratch:
-        base_tree = Path(scratch) / "base"
-        subprocess.run(["git", "-C", str(ROOT), "worktree", "add", "--detach", "-q", str(base_tree), args.base], check=True)
-        try:
+        with base_worktree(args.base, Path(scratch)) as base_tree:
             run_tree(base_tree, Path(scratch) / "old", args.scenarios, args.seeds)
             run_tree(ROOT, Path(scratch) / "new", args.scenarios, args.seeds)
-        finally:
-            subprocess.run(["git", "-C", str(ROOT), "worktree", "remove", "--force", str(base_tree)], check=True)
         old_files = sorted((Path(scratch) / "old").glob("*.json"))
         failures = 0
         for old_path in old_files:
