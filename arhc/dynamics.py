@@ -12,21 +12,44 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 
+_EPS = float(np.finfo(np.float64).eps)
+
+
 def sinc(x: ArrayLike) -> NDArray[np.float64]:
     """Unnormalised sine cardinal ``sin(x)/x`` with ``sinc(0) = 1`` (eq. 3; the paper prints 0, a typo)."""
-    return np.sinc(np.asarray(x, dtype=float) / np.pi)
+    # np.sinc(x / pi) written out, operation for operation (it multiplies back by pi and puts eps at 0)
+    scaled = np.pi * (np.asarray(x, dtype=float) / np.pi)
+    safe = np.where(scaled, scaled, _EPS)
+    return np.sin(safe) / safe
 
 
 def step(pose: ArrayLike, turn_rate: ArrayLike, speed: float, dt: float) -> NDArray[np.float64]:
     """Advance poses ``(..., 3)`` by one sample time with turn rates ``(...)`` (eq. 2)."""
+    if isinstance(turn_rate, float) and isinstance(pose, np.ndarray) and pose.shape == (3,) and pose.dtype == np.float64:
+        return _step_one(pose, turn_rate, speed, dt)
     pose = np.asarray(pose, dtype=float)
     phi = 0.5 * np.asarray(turn_rate, dtype=float) * dt
     chord = speed * dt * sinc(phi)
     heading = pose[..., 2] + phi
-    return np.stack(
-        [pose[..., 0] + chord * np.cos(heading), pose[..., 1] + chord * np.sin(heading), pose[..., 2] + 2.0 * phi],
-        axis=-1,
-    )
+    out = np.empty(np.broadcast_shapes(pose.shape[:-1], phi.shape) + (3,))
+    out[..., 0] = pose[..., 0] + chord * np.cos(heading)
+    out[..., 1] = pose[..., 1] + chord * np.sin(heading)
+    out[..., 2] = pose[..., 2] + 2.0 * phi
+    return out
+
+
+def _step_one(pose: NDArray[np.float64], turn_rate: float, speed: float, dt: float) -> NDArray[np.float64]:
+    """:func:`step` of one pose with a scalar turn rate (the 20 Hz truth), ten times faster: the same
+    floating-point operations on scalars (:func:`sinc` included) with the same numpy ``sin`` and
+    ``cos`` (not ``math``'s: numpy may use other implementations, as it does for ``arctan2`` with
+    AVX-512)."""
+    x, y, psi = pose.tolist()
+    phi = 0.5 * turn_rate * dt
+    arg = np.pi * (phi / np.pi)
+    arg = arg if arg else _EPS
+    chord = speed * dt * (np.sin(arg) / arg)
+    heading = psi + phi
+    return np.array([x + chord * np.cos(heading), y + chord * np.sin(heading), psi + 2.0 * phi])
 
 
 def rollout(pose0: ArrayLike, turn_rates: ArrayLike, speed: float, dt: float) -> NDArray[np.float64]:

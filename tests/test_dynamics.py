@@ -46,3 +46,15 @@ def test_batched_rollout_matches_stepping():
 
 def test_wrap_angle():
     np.testing.assert_allclose(wrap_angle([np.pi + 0.1, -np.pi - 0.1, 0.2]), [-np.pi + 0.1, np.pi - 0.1, 0.2])
+
+
+def test_one_pose_step_is_the_batched_step_bit_for_bit():
+    """step() has a scalar fast path for one pose (the 20 Hz truth): same bits as the array path."""
+    rng = np.random.default_rng(3)
+    poses = np.column_stack([rng.uniform(-300, 300, 2000), rng.uniform(-300, 300, 2000), rng.uniform(-7, 7, 2000)])
+    rates = rng.uniform(-1, 1, 2000)
+    rates[::5], rates[1::5], rates[2::5] = 0.0, -0.0, rng.uniform(-1e-9, 1e-9, 400)
+    for speed, dt in ((10.0, 0.05), (20.0, 0.5)):
+        batched = step(poses, rates, speed, dt)
+        one = np.array([step(p, float(u), speed, dt) for p, u in zip(poses, rates)])
+        assert np.array_equal(one.view(np.int64), batched.view(np.int64))
