@@ -85,7 +85,13 @@ class GroundTruth:
 
     def clearance(self, point: NDArray[np.float64]) -> float:
         """Distance from ``point`` to the nearest true trunk surface [m] (``inf`` without landmarks)."""
-        return float(self._forest.clearance(point))
+        if len(self.landmarks) == 0:
+            return float(self._forest.clearance(point))
+        # Forest.clearance for one point, bit for bit: the squared distances summed as norm does
+        # (two terms), and sqrt taken once after the minimum (sqrt is monotone and correctly rounded).
+        offset = point - self.landmarks
+        squared = offset * offset
+        return float(np.sqrt((squared[:, 0] + squared[:, 1]).min()) - self.trunk_radius)
 
 
 class ClosedLoop:
@@ -183,7 +189,11 @@ class ClosedLoop:
 
             position = self.true_pose[:2]
             cost_goal = goal_fixed if goal_fixed is not None else self._goal(leg)
-            cost += w_u0 * u2**2 + (0.0 if cost_goal is None else w_nav0 * float(np.sum((position - cost_goal) ** 2)))
+            if cost_goal is None:
+                cost += w_u0 * u2**2 + 0.0
+            else:
+                ex, ey = (position - cost_goal).tolist()
+                cost += w_u0 * u2**2 + w_nav0 * (ex * ex + ey * ey)  # = np.sum(e ** 2): two terms, no order to keep
             clear = self.truth.clearance(position)
             min_clear = min(min_clear, clear)
             violations += int(clear + self.truth.trunk_radius < cfg.r_safe)

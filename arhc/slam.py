@@ -83,6 +83,7 @@ FULL_UPDATE_RATIO = 10.0  # distance / sigma_max(relative position) above which 
 MIN_UPDATE_RATIO = 2.0  # below it a bearing is skipped (sigma points would straddle the camera)
 HEADING_STABILISING_NOISE = 0.002  # [rad/sqrt(s)] heading random walk covering linearisation errors
 RANGE_GRID = 200  # candidate ranges for the first-sight range prior
+_BIAS_STATES = np.arange(5, 8)  # b_ax, b_ay, b_g (an index array: indexing with range() converts it every step)
 
 
 @lru_cache(maxsize=None)
@@ -423,7 +424,7 @@ class BearingSlam:
         self._predict_mean[:nv] = self._x[:nv]
         spread, w, gamma = _unscented_weights(nv + N_IMU_NOISE)
         mean, cov, transition = _vehicle_transform(self._predict_mean, chol, float(gyro), accel, float(dt), spread, w, gamma)
-        cov[range(5, 8), range(5, 8)] += self._bias_walk_var * dt
+        cov[_BIAS_STATES, _BIAS_STATES] += self._bias_walk_var * dt
         cov[2, 2] += self.heading_stabilising_noise**2 * dt
         self._turned += mean[2] - self._x[2]
         self._moved += mean[:2] - self._x[:2]

@@ -66,3 +66,17 @@ def test_schedule_replans_after_the_control_horizon_or_on_a_trigger() -> None:
     assert schedule.due(triggered=False)
     assert schedule.warm_start(np.arange(10.0), 10).tolist() == [2, 3, 4, 5, 6, 7, 8, 9, 9, 9]  # 1 s flown
     assert schedule.horizon(10.0, 0.0, triggered=True) == 3  # a new landmark: the short horizon, 1.5 s
+
+
+def test_truth_clearance_of_one_point_is_the_forests_bit_for_bit():
+    """GroundTruth.clearance (one point, every 20 Hz step) computes Forest.clearance in fewer operations."""
+    from arhc.world import make_forest
+
+    rng = np.random.default_rng(4)
+    forest = make_forest(rng)
+    truth = GroundTruth(forest.positions, forest.trunk_radius)
+    points = rng.uniform([-20.0, -120.0], [320.0, 120.0], (3000, 2))
+    points[:50] = forest.positions[:50] + rng.uniform(-1e-9, 1e-9, (50, 2))
+    points[50] = forest.positions[51]
+    expected = forest.clearance(points)
+    assert np.array_equal(np.array([truth.clearance(p) for p in points]), expected)
