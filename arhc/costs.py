@@ -34,13 +34,12 @@ stages x 50 obstacles, against ~100 us for the same in numpy.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Callable
 
 import numba
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-
 
 #: Distance added to every reachability test when pruning obstacles [m] (guards round-off).
 PRUNE_MARGIN_M = 1.0

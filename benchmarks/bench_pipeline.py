@@ -23,7 +23,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "scripts"))
-from same_results import SCENARIOS, base_worktree, tree_env  # noqa: E402
+from same_results import SCENARIOS, base_worktree, tree_env
 
 RUNNER = r"""
 import json, resource, sys, time
@@ -82,12 +82,11 @@ def main() -> int:
     parser.add_argument("--scenarios", nargs="+", default=SCENARIOS)
     parser.add_argument("--rounds", type=int, default=2, help="alternating runs of each tree; the minimum counts")
     args = parser.parse_args()
-    with tempfile.TemporaryDirectory() as scratch:
-        with base_worktree(args.base, Path(scratch)) as base_tree:
-            records: dict[str, list[dict]] = {"base": [], "new": []}
-            for _ in range(args.rounds):
-                records["base"].append(measure(base_tree, args.scenarios, args.seeds))
-                records["new"].append(measure(ROOT, args.scenarios, args.seeds))
+    records: dict[str, list[dict]] = {"base": [], "new": []}
+    with tempfile.TemporaryDirectory() as scratch, base_worktree(args.base, Path(scratch)) as base_tree:
+        for _ in range(args.rounds):
+            records["base"].append(measure(base_tree, args.scenarios, args.seeds))
+            records["new"].append(measure(ROOT, args.scenarios, args.seeds))
     base, new = summary(records["base"]), summary(records["new"])
     n_runs = len(records["new"][0]["runs"])
     print(f"{n_runs} runs (seeds {args.seeds}, {len(args.scenarios)} scenarios, every setting) per tree, "

@@ -28,8 +28,8 @@ import pstats
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
-from arhc import costs, slam  # noqa: E402
-from arhc.missions import run_scenario  # noqa: E402
+from arhc import costs, slam
+from arhc.missions import run_scenario
 
 KERNELS = {
     costs: ("_rollout_with_jacobian", "_terms", "_batch_kernel", "_chain_rule", "_constraint_kernel", "_constrained_form_kernel"),

@@ -17,6 +17,7 @@ import time
 
 import numpy as np
 from scipy.optimize._slsqplib import slsqp
+
 from arhc import planner
 from arhc.costs import constrained_form
 from arhc.planner import BARRIER_MARGIN, _curvature_scale, _without_safety

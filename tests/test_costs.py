@@ -8,10 +8,10 @@ import numpy as np
 import pytest
 
 from arhc.costs import (
-    constrained_form,
     CostModel,
     PlanningProblem,
     Weights,
+    constrained_form,
     constraint_curvature,
     control_navigation_hessian,
     evaluate,
