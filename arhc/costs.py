@@ -34,12 +34,12 @@ stages x 50 obstacles, against ~100 us for the same in numpy.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numba
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-
 
 #: Distance added to every reachability test when pruning obstacles [m] (guards round-off).
 PRUNE_MARGIN_M = 1.0
@@ -400,9 +400,10 @@ def _terms(
     u, positions, headings, goal, has_goal, goal_radius_sq, w_u, w_nav, w_goal, w_safe,
     safe_positions, safe_shapes, r_barrier_sq,
     info_positions, info_prior, info_scale, info_constant, sigma_sq, max_range, half_fov,
-    parts, grad_p,
+    parts, grad_p, gradient=True,
 ):  # fmt: skip
-    """Terms of J into ``parts (4,)`` and ``dJ/dp_n`` into ``grad_p (N, 2)`` (masks, active sets fixed)."""
+    """Terms of J into ``parts (4,)`` and, with ``gradient``, ``dJ/dp_n`` into ``grad_p (N, 2)``
+    (masks, active sets fixed).  The gradient never feeds the terms: without it they are the same bits."""
     n = u.shape[0]
     parts[:] = 0.0
     grad_p[:, :] = 0.0
@@ -413,8 +414,9 @@ def _terms(
             w = w_nav + (w_goal if k == n - 1 else 0.0)
             ex, ey = positions[k, 0] - goal[0], positions[k, 1] - goal[1]
             parts[1] += w * (ex * ex + ey * ey)
-            grad_p[k, 0] += 2.0 * w * ex
-            grad_p[k, 1] += 2.0 * w * ey
+            if gradient:
+                grad_p[k, 0] += 2.0 * w * ex
+                grad_p[k, 1] += 2.0 * w * ey
             if ex * ex + ey * ey <= goal_radius_sq:
                 break  # terminal set reached: the leg ends here, later stages cost nothing
     for j in range(safe_positions.shape[0]):
@@ -424,8 +426,9 @@ def _terms(
             x = a11 * dx * dx + 2.0 * a12 * dx * dy + a22 * dy * dy
             if x <= r_barrier_sq:
                 parts[3] += w_safe * (r_barrier_sq - x)
-                grad_p[k, 0] -= 2.0 * w_safe * (a11 * dx + a12 * dy)
-                grad_p[k, 1] -= 2.0 * w_safe * (a12 * dx + a22 * dy)
+                if gradient:
+                    grad_p[k, 0] -= 2.0 * w_safe * (a11 * dx + a12 * dy)
+                    grad_p[k, 1] -= 2.0 * w_safe * (a12 * dx + a22 * dy)
     parts[2] = info_constant
     max_range_sq = max_range * max_range
     cos_half_fov = np.cos(half_fov)
@@ -446,7 +449,10 @@ def _terms(
                     gain[k] = 1.0 / (r_sq * sigma_sq)
             eta += gain[k]
             parts[2] += info_scale / eta
-            inv_eta_sq[k] = 1.0 / (eta * eta)
+            if gradient:
+                inv_eta_sq[k] = 1.0 / (eta * eta)
+        if not gradient:
+            continue
         # dJ/dgain_s = -info_scale * sum_{n>=s} 1/eta_n^2; dgain/dp = 2 gain (o - p) / r^2.
         tail = 0.0
         for k in range(n - 1, -1, -1):
@@ -475,7 +481,7 @@ def _batch_kernel(
             turn_rates[b], positions, headings, goal, has_goal, goal_radius_sq, w_u, w_nav, w_goal, w_safe,
             safe_positions, safe_shapes, r_barrier_sq,
             info_positions, info_prior, info_scale, info_constant, sigma_sq, max_range, half_fov,
-            out[b], grad_p,
+            out[b], grad_p, False,
         )  # fmt: skip
     return out
 
@@ -508,6 +514,58 @@ def _constraint_kernel(positions, jacobian, stage, obstacle, safe_positions, saf
         for i in range(k + 1):
             jac[m, i] = gx * jacobian[k, 0, i] + gy * jacobian[k, 1, i]
     return values, jac
+
+
+@numba.njit(cache=True)
+def _constrained_form_kernel(
+    u, pose, speed, ts, goal, has_goal, goal_radius_sq, w_u, w_nav, w_goal, w_safe,
+    safe_positions, safe_shapes, r_barrier_sq,
+    info_positions, info_prior, info_scale, info_constant, sigma_sq, max_range, half_fov,
+    stage, obstacle, barrier_positions, barrier_shapes, barrier_r_sq, scale, margin,
+):  # fmt: skip
+    """One point of :func:`constrained_form`: the kernels of ``linearise``, ``evaluate`` and
+    ``safety_constraints`` in one call, with the same floating-point operations in the same order."""
+    n = u.shape[0]
+    positions, headings, jacobian = _rollout_with_jacobian(pose, u, speed, ts)
+    parts, grad_p = np.empty(4), np.empty((n, 2))
+    _terms(
+        u, positions, headings, goal, has_goal, goal_radius_sq, w_u, w_nav, w_goal, w_safe,
+        safe_positions, safe_shapes, r_barrier_sq,
+        info_positions, info_prior, info_scale, info_constant, sigma_sq, max_range, half_fov,
+        parts, grad_p,
+    )  # fmt: skip
+    grad = _chain_rule(u, w_u, grad_p, jacobian)
+    cost = (((parts[0] + parts[1]) + parts[2]) + parts[3]) * scale  # CostBreakdown.total, then the scale
+    for i in range(n):
+        grad[i] = grad[i] * scale
+    values, jac = _constraint_kernel(positions, jacobian, stage, obstacle, barrier_positions, barrier_shapes, barrier_r_sq)
+    for m in range(values.shape[0]):
+        values[m] = values[m] - margin
+    return cost, grad, values, jac
+
+
+def constrained_form(
+    smooth: CostModel, model: CostModel, stage: NDArray[np.int64], obstacle: NDArray[np.int64], scale: float, margin: float
+) -> Callable[[NDArray[np.float64]], tuple[float, NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]]:
+    """Evaluator of the barrier-constrained problem at one sequence ``u`` (float64, ``(N,)``).
+
+    Returns ``scale * J`` of ``smooth`` (the model without the barrier), its gradient, the
+    constraints ``safety_constraints(model, ...) - margin`` for the ``(stage, obstacle)`` pairs
+    and their Jacobian, bit for bit what ``evaluate(smooth, u)`` times ``scale`` and
+    ``safety_constraints(model, linearise(model, u), stage, obstacle)`` give, in one compiled
+    call (the optimiser asks for all four at every point it visits).
+    """
+    if smooth.n_stages != model.n_stages or np.any(smooth.pose != model.pose):
+        raise ValueError("smooth and model must describe the same re-plan")
+    arguments = (
+        smooth.pose, smooth.speed, smooth.ts, *_model_arguments(smooth),
+        stage, obstacle, model.safe_positions, model.safe_shapes, model.r_barrier_sq, float(scale), float(margin),
+    )  # fmt: skip
+
+    def at(u: NDArray[np.float64]):
+        return _constrained_form_kernel(u, *arguments)
+
+    return at
 
 
 @dataclass(frozen=True)

@@ -70,7 +70,6 @@ from functools import lru_cache
 
 import numba
 import numpy as np
-from filterpy.kalman import MerweScaledSigmaPoints
 from numpy.typing import ArrayLike, NDArray
 
 from arhc.dynamics import wrap_angle
@@ -84,6 +83,7 @@ FULL_UPDATE_RATIO = 10.0  # distance / sigma_max(relative position) above which 
 MIN_UPDATE_RATIO = 2.0  # below it a bearing is skipped (sigma points would straddle the camera)
 HEADING_STABILISING_NOISE = 0.002  # [rad/sqrt(s)] heading random walk covering linearisation errors
 RANGE_GRID = 200  # candidate ranges for the first-sight range prior
+_BIAS_STATES = np.arange(5, 8)  # b_ax, b_ay, b_g (an index array: indexing with range() converts it every step)
 
 
 @lru_cache(maxsize=None)
@@ -95,9 +95,14 @@ def _unscented_weights(n: int) -> tuple[float, float, float]:
     the scaled UT's ``sum_j Wc_j (Z_j - zbar)(Z_j - zbar)^T``.
     """
     alpha = min(1.0, np.sqrt(SIGMA_SPREAD_SQ / n))
-    points = MerweScaledSigmaPoints(n, alpha=alpha, beta=2.0, kappa=0.0)
-    spread = float(np.sqrt(alpha**2 * (n + points.kappa)))
-    return spread, float(points.Wm[1]), float(points.Wc[0] - points.Wm[0] - 1.0)
+    beta, kappa = 2.0, 0.0
+    # filterpy's MerweScaledSigmaPoints weights, operation for operation (tests/test_slam.py
+    # compares); not imported, as filterpy imports scipy.stats (~0.3 s per process).
+    lambda_ = alpha**2 * (n + kappa) - n
+    wm_0 = lambda_ / (n + lambda_)
+    wc_0 = lambda_ / (n + lambda_) + (1 - alpha**2 + beta)
+    spread = float(np.sqrt(alpha**2 * (n + kappa)))
+    return spread, float(0.5 / (n + lambda_)), float(wc_0 - wm_0 - 1.0)
 
 
 def _sigma_offsets(chol: NDArray[np.float64], spread: float) -> NDArray[np.float64]:
@@ -419,7 +424,7 @@ class BearingSlam:
         self._predict_mean[:nv] = self._x[:nv]
         spread, w, gamma = _unscented_weights(nv + N_IMU_NOISE)
         mean, cov, transition = _vehicle_transform(self._predict_mean, chol, float(gyro), accel, float(dt), spread, w, gamma)
-        cov[range(5, 8), range(5, 8)] += self._bias_walk_var * dt
+        cov[_BIAS_STATES, _BIAS_STATES] += self._bias_walk_var * dt
         cov[2, 2] += self.heading_stabilising_noise**2 * dt
         self._turned += mean[2] - self._x[2]
         self._moved += mean[:2] - self._x[:2]

@@ -84,3 +84,17 @@ def test_straight_line_bound_by_explicit_flight() -> None:
         cost += 0.0037 * distance**2
     assert straight_line_cost(14.0, 4.0, 10.0, 0.05, 0.0037) == pytest.approx(cost)
     assert straight_line_cost(5.0, 4.0, 10.0, 0.05, 0.0037) == 0.0  # already at the end test
+
+
+def test_truth_clearance_of_one_point_is_the_forests_bit_for_bit():
+    """GroundTruth.clearance (one point, every 20 Hz step) computes Forest.clearance in fewer operations."""
+    from arhc.world import make_forest
+
+    rng = np.random.default_rng(4)
+    forest = make_forest(rng)
+    truth = GroundTruth(forest.positions, forest.trunk_radius)
+    points = rng.uniform([-20.0, -120.0], [320.0, 120.0], (3000, 2))
+    points[:50] = forest.positions[:50] + rng.uniform(-1e-9, 1e-9, (50, 2))
+    points[50] = forest.positions[51]
+    expected = forest.clearance(points)
+    assert np.array_equal(np.array([truth.clearance(p) for p in points]), expected)
