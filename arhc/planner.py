@@ -59,6 +59,9 @@ BACKENDS = ("slsqp", "scp")
 #: SLSQP ftol on the objective normalised to unit mean curvature (``_curvature_scale``).  The default
 #: (1e-6) stops early (docs/design.md#planner-initial-guess-and-solver: ~0.98x the start cost); this one converges to the reference.
 SLSQP_FTOL = 1e-9
+#: Iterations per SLSQP start: the intercept's 22-stage re-plans need up to ~120 (a budget of 100
+#: left 13 % of them unconverged); navigation and exploration solves stay far below.
+SLSQP_MAX_ITERATIONS = 300
 #: Constraints ask for ``d^T A d / r_barrier^2 - 1 >= BARRIER_MARGIN``: the optimisers meet
 #: constraints to ~1e-10, and a violation that small still costs ``W_safe * 1e-10 * r^2 ~ 10``.
 BARRIER_MARGIN = 1e-6
@@ -121,7 +124,7 @@ def plan(
     n_starts : the optimiser runs from this many of the best candidates whose paths differ
         (``distinct_starts``) and keeps the best; default 2 cold, 1 with a warm start (the
         previous plan already picked a way through the obstacles).
-    max_iterations : optimiser budget per start (default 100 SLSQP iterations or 30 SCP
+    max_iterations : optimiser budget per start (default ``SLSQP_MAX_ITERATIONS`` SLSQP iterations or 30 SCP
         subproblems); 0 skips the optimiser, which then counts as a fallback.
     tolerance : convergence tolerance (default ``SLSQP_FTOL`` or ``SCP_TOLERANCE``): SLSQP's
         ``ftol`` on the curvature-normalised objective; for SCP the predicted decrease
@@ -323,7 +326,7 @@ def _solve_slsqp(
             last[0], last[1] = key, form(u)
         return last[1]
 
-    options = {"maxiter": 100 if max_iterations is None else max_iterations, "ftol": tolerance}
+    options = {"maxiter": SLSQP_MAX_ITERATIONS if max_iterations is None else max_iterations, "ftol": tolerance}
     barrier = {"type": "ineq", "fun": lambda u: at(u)[2], "jac": lambda u: at(u)[3]}
     cons = [barrier] if len(stage) else []
     try:

@@ -54,7 +54,7 @@ scenarios:
 traces:
   nav-fixed:   {settings: [Adapt1], seeds: [0]}                      # Fig. 5
   exploration: {settings: [Adapt1], seeds: [0, 1, 2, 3, 4]}          # Figs. 9-10; claim "info cost non-monotone"
-  intercept:   {settings: [Case1, Case2, Case3, Case4], seeds: [0]}  # Fig. 11
+  intercept:   {settings: [Case1, Case2, Case3, Case4], seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19]}  # Fig. 11 (seed 0); claims on the flown path and the estimation errors (20 paired runs; a run takes ~0.2 s)
   standoff:    {settings: [Adapt], seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19]}  # Figs. 12-13; claim "horizon short early, long late" (20 runs: its only evidence)
 
 # The run each trace figure draws (must be one of `traces`) and the snapshot times, as fractions
