@@ -72,13 +72,13 @@ table2:
   comp_back: *matlab_seconds
   comp_there_ratio:
     - kind: factor
-      cells: {Adapt0: 2.0, Adapt2: 2.0, Adapt3: 2.0}
+      cells: {Adapt3: 2.0}
       reason: &compute_regime >-
         Compute relative to Short (ratio of mean CPU seconds) removes the machine and the
         language but not the optimiser; a factor of 2 separates "the same compute regime" from
         a different one.
     - kind: deviates
-      cells: [Long, Adapt1]
+      cells: [Long, Adapt0, Adapt1, Adapt2]
       reason: &compute_deviation >-
         Fails the factor-2 principle.  With analytic gradients one re-plan costs little more at
         10 stages than at 3, while Short re-plans 3.3x as often (control horizon 0.3 s vs 1 s);
@@ -145,10 +145,26 @@ table6:
     cells: [Case1, Case2, Case3, Case4]
     reason: *inputs_reason
   W_nav0: *intercept_weights
-  cap_m: &single_run
-    kind: single_run
-    cells: [Case1, Case2, Case3, Case4]
-    reason: >-
-      The paper reports one run per case: its value is reproduced when it is a plausible single
-      run of ours, i.e. inside our per-seed 2.5-97.5 % range.
-  trace_P_final_m2: *single_run
+  cap_m:
+    - &single_run
+      kind: single_run
+      cells: [Case1, Case2, Case4]
+      reason: >-
+        The paper reports one run per case: its value is reproduced when it is a plausible single
+        run of ours, i.e. inside our per-seed 2.5-97.5 % range.
+    - kind: deviates
+      cells: [Case3]
+      reason: >-
+        Fails the single_run principle: the paper's Case3 run passes farther from the target than
+        any plausible run of ours.  Here Cases 2-4 fly the same path (the information term is
+        orders of magnitude below the navigation term for every W_nav0 > 0; test_intercept.py
+        measures it), so our Case3 intercepts as closely as Case4.
+  trace_P_final_m2:
+    - <<: *single_run
+      cells: [Case1]
+    - kind: deviates
+      cells: [Case2, Case3, Case4]
+      reason: >-
+        Fails the single_run principle: the paper's final covariance is larger than any run of
+        ours.  The magnitude is set by the target prior and the estimator's noise, which the
+        paper does not state (prior spread assumed 40 m^2), and our Cases 2-4 fly the same path.
