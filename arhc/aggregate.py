@@ -25,6 +25,7 @@ from numpy.typing import ArrayLike, NDArray
 from arhc.bounds import there_and_back_bounds
 from arhc.manifest import TABLES
 from arhc.outputs import write_text
+from arhc.results import is_timing
 
 #: Top-level result keys that are not per-run numbers.
 RUN_META = ("scenario", "setting", "seed", "params", "legs", "versions")
@@ -119,6 +120,30 @@ def legs_frame(results: Iterable[Mapping[str, Any]]) -> pd.DataFrame:
     if frame.empty:
         raise ValueError("no results to aggregate")
     return frame
+
+
+def rows_differing_from(new: pd.DataFrame, committed: pd.DataFrame) -> tuple[int, list[str]]:
+    """Rows of ``new`` (a legs frame) that differ from the same (setting, seed, leg) of ``committed``.
+
+    Runs are deterministic, so every seed a smaller configuration re-simulates must reproduce the
+    committed full run's row exactly, timing columns aside.  Returns the number of rows compared
+    and a description of each difference; a row of ``new`` missing from ``committed`` differs.
+    """
+    index = ["setting", "seed", "leg"]
+    values = [c for c in new.columns if c not in KEYS and not is_timing(c.removeprefix("run_"))]
+    reference = committed.set_index(index)
+    out = []
+    for row in new.to_dict("records"):
+        key = tuple(row[k] for k in index)
+        if key not in reference.index:
+            out.append(f"{row['scenario']} {key}: not in the committed results")
+            continue
+        old = reference.loc[key]
+        for column in values:
+            a, b = row[column], old.get(column, math.nan)
+            if not (a == b or (pd.isna(a) and pd.isna(b))):
+                out.append(f"{row['scenario']} {key} {column}: committed {b!r}, now {a!r}")
+    return len(new), out
 
 
 def effective_params(results: Iterable[Mapping[str, Any]]) -> dict[str, dict[str, Any]]:

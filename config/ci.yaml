@@ -19,6 +19,7 @@ batch_size: 1      # 2 seeds cannot fill a block of 10
 
 traces:            # one traced run per figure
   exploration: {seeds: [0]}
+  intercept:   {seeds: [0]}
   standoff:    {seeds: [0]}
 
 figures:

@@ -9,4 +9,6 @@ bash scripts/setup.sh
 export PATH="$PWD/.venv/bin:$PATH"
 pytest -q "$@"
 snakemake --profile workflow/profiles/default --forceall --configfile config/ci.yaml
+# runs are deterministic: the re-simulated seeds must equal the committed full run's exactly
+python scripts/same_as_committed.py output/ci/report/data report/data
 echo "small pipeline: OK (output/ci/report/index.md)"

@@ -181,3 +181,16 @@ def test_fallback_rate_is_fallbacks_over_replans_of_all_runs(nav_frame: pd.DataF
     assert row["mean"] == pytest.approx(0.2) and row["ci_low"] <= 0.2 <= row["ci_high"]
     (line,) = [line for line in aggregate.summary_markdown(summary).splitlines() if line.startswith("| Long | there")]
     assert f"| {aggregate.format_number(0.2)} |" in line
+
+
+def test_rows_differing_from_the_committed_run_ignore_timing_only(nav_frame: pd.DataFrame) -> None:
+    subset = nav_frame[nav_frame["seed"] < 2].copy()
+    assert aggregate.rows_differing_from(subset, nav_frame) == (len(subset), [])
+    subset["comp_s"] += 1.0  # timing: machine-dependent
+    subset["wall_s"] += 1.0
+    assert aggregate.rows_differing_from(subset, nav_frame)[1] == []
+    subset.loc[subset.index[0], "cost"] += 1e-9  # a result: must be the same bits
+    (difference,) = aggregate.rows_differing_from(subset, nav_frame)[1]
+    assert "cost" in difference
+    extra = subset.assign(seed=subset["seed"] + 100)
+    assert all("not in the committed" in d for d in aggregate.rows_differing_from(extra, nav_frame)[1])

@@ -93,6 +93,13 @@ def test_bad_config_stops_before_any_job(tmp_path: Path, overlay: dict, named: s
 
 
 @pytest.mark.slow
+def test_the_quick_check_configuration_plans_its_jobs() -> None:
+    run = snakemake("--dry-run", "--forceall", configfile=ROOT / "config/ci.yaml")
+    assert run.returncode == 0, run.stdout + run.stderr
+    assert job_counts(run.stdout)["simulate"] > 0
+
+
+@pytest.mark.slow
 def test_lint_is_clean() -> None:
     run = snakemake("--lint")
     assert run.returncode == 0, run.stdout + run.stderr
@@ -148,5 +155,5 @@ def test_a_figure_is_a_target_of_its_own() -> None:
     run = snakemake("--dry-run", "--forceall", "report/figures/fig06.png")
     assert run.returncode == 0, run.stderr
     block = re.search(r"rule cost_compute_figure:.*?input: ([^\n]+)", run.stdout, re.S).group(1)
-    assert "results/aggregate/nav-fixed/legs.csv" in block and "results/runs" not in block
+    assert "report/data/nav-fixed/legs.csv" in block and "results/runs" not in block
     assert "arhc/figures/cost_compute.py" in block

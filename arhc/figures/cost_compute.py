@@ -25,7 +25,7 @@ def render(legs: str | Path, title: str) -> Figure:
     Parameters
     ----------
     legs : str or Path
-        Legs frame of the scenario (``results/aggregate/<scenario>/legs.csv``).
+        Legs frame of the scenario (``report/data/<scenario>/legs.csv``).
     title : str
         Its title; the figure's title is ``"<title>: mean ± 3σ (coloured), median (black)"``.
 

@@ -89,7 +89,7 @@ def trace_files(scenario, pattern=TRACE):
 
 
 def aggregate_files(scenarios):
-    return [f"results/aggregate/{scenario}/legs.csv" for scenario in scenarios if scenario in SCENARIOS]
+    return [f"report/data/{scenario}/legs.csv" for scenario in scenarios if scenario in SCENARIOS]
 
 
 def _check_config():
@@ -159,8 +159,8 @@ def table_scenarios(wildcards):
 def table_inputs(wildcards):
     needs = table_scenarios(wildcards)
     return {
-        "legs": [f"results/aggregate/{scenario}/legs.csv" for scenario in needs],
-        "params": [f"results/aggregate/{scenario}/params.json" for scenario in needs],
+        "legs": [f"report/data/{scenario}/legs.csv" for scenario in needs],
+        "params": [f"report/data/{scenario}/params.json" for scenario in needs],
         "paper": repo(config["paper_values"]),
     }
 
@@ -223,7 +223,7 @@ ALL_PRODUCTS = [
     *[f"results/params/{scenario}.yaml" for scenario in SCENARIOS],
     *[path for scenario in SCENARIOS for path in run_files(scenario)],
     *[path for scenario in SCENARIOS for pattern in (TRACE, TRACE_RESULT) for path in trace_files(scenario, pattern)],
-    *[f"results/aggregate/{scenario}/{name}" for scenario in SCENARIOS for name in ("legs.csv", "params.json")],
+    *[f"report/data/{scenario}/{name}" for scenario in SCENARIOS for name in ("legs.csv", "params.json")],
     *[f"report/tables/{table}.{ext}" for table in TABLES for ext in ("csv", "md")],
     *[f"report/tables/summary-{scenario}.{ext}" for scenario in SCENARIOS for ext in ("csv", "md")],
     *[f"report/figures/{figure}.png" for figure in FIGURES],

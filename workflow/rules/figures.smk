@@ -26,7 +26,7 @@ rule fig04:
 rule cost_compute_figure:
     """Figures 6-8: final trajectory cost vs total compute per setting, outbound and return."""
     input:
-        legs=lambda wildcards: f"results/aggregate/{COST_COMPUTE_FIGURES[wildcards.figure].scenario}/legs.csv",
+        legs=lambda wildcards: f"report/data/{COST_COMPUTE_FIGURES[wildcards.figure].scenario}/legs.csv",
         code=code("figures/cost_compute", "figures/common"),
     output:
         report("report/figures/{figure}.png", caption="../report/figure.rst", category="Figures"),

@@ -7,7 +7,7 @@ rule report_index:
         tables=expand("report/tables/{table}.md", table=TABLES),
         summaries=expand("report/tables/summary-{scenario}.md", scenario=SCENARIOS),
         figures=expand("report/figures/{figure}.png", figure=FIGURES),
-        params=expand("results/aggregate/{scenario}/params.json", scenario=SCENARIOS),
+        params=expand("report/data/{scenario}/params.json", scenario=SCENARIOS),
         claims="results/claims.csv",
         cells="results/compare/cells.csv",
         reruns="results/compare/reruns.csv",

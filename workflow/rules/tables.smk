@@ -28,7 +28,7 @@ rule table:
 rule summary_table:
     """Every metric of one scenario per setting and leg (mean, median, 95% CI, counts)."""
     input:
-        legs="results/aggregate/{scenario}/legs.csv",
+        legs="report/data/{scenario}/legs.csv",
         code=code("aggregate"),
     output:
         csv=report("report/tables/summary-{scenario}.csv", caption="../report/summary.rst", category="Tables"),
