@@ -109,9 +109,10 @@ TABLES: Mapping[str, Table] = _by_id(
 
 # Figures 6-8 differ only by their scenario.
 _COST_COMPUTE_CAPTION = (
-    "Final trajectory cost versus total planner compute per horizon setting, outbound (left) and "
-    "return (right) legs: coloured marker = mean, error bars = 3 standard deviations, dark marker = "
-    "median over seeds."
+    "Final trajectory cost (dimensionless) versus total planner compute per leg (CPU s) per horizon "
+    "setting, outbound (left) and return (right) legs: filled marker = mean over seeds, error bars = "
+    "95 % bootstrap confidence interval of the mean on both axes, open marker of the same colour and "
+    "shape = median over seeds."
 )
 
 FIGURES: Mapping[str, Figure] = _by_id(

@@ -1,4 +1,4 @@
-"""Figure helpers and renderers on synthetic data: geometry against closed forms, error bars of 3 sigma, Figure 4's files."""
+"""Figure helpers and renderers on synthetic data: geometry against closed forms, confidence bars, legends, Figure 4's files."""
 
 from __future__ import annotations
 
@@ -32,7 +32,7 @@ def test_snapshot_times_and_last_index() -> None:
         common.snapshot_times(t, [0.0])
 
 
-def test_cost_compute_error_bars_are_three_sigma(tmp_path) -> None:
+def test_cost_compute_bars_are_the_confidence_intervals_of_the_mean(tmp_path) -> None:
     rng = np.random.default_rng(0)
     rows = [
         {"scenario": "nav-fixed", "setting": s, "seed": seed, "leg": leg, "cost": rng.normal(5e4, 500), "comp_s": rng.uniform(1, 2)}
@@ -41,15 +41,21 @@ def test_cost_compute_error_bars_are_three_sigma(tmp_path) -> None:
     frame = pd.DataFrame(rows)
     frame.to_csv(tmp_path / "legs.csv", index=False)
     fig = cost_compute.render(tmp_path / "legs.csv", title="Synthetic")
-    assert fig.get_suptitle() == "Synthetic: mean ± 3σ (coloured), median (black)"
+    assert fig.get_suptitle() == "Synthetic: mean with 95 % CI (filled), median (open)"
     outbound = fig.axes[0]
     short = frame[(frame.setting == "Short") & (frame.leg == "there")]
     container = outbound.containers[0]  # first setting drawn: Short
     (x_bar, y_bar) = [c.get_segments()[0] for c in container.lines[2]]
-    assert x_bar[:, 0] == pytest.approx(short.comp_s.mean() + 3 * short.comp_s.std(ddof=1) * np.array([-1, 1]))
-    assert y_bar[:, 1] == pytest.approx(short.cost.mean() + 3 * short.cost.std(ddof=1) * np.array([-1, 1]))
-    medians = [line for line in outbound.lines if line.get_marker() == "s" and len(line.get_xdata())]
+    assert x_bar[:, 0] == pytest.approx(cost_compute.BOOTSTRAP.mean(short.comp_s)[1:])
+    assert y_bar[:, 1] == pytest.approx(cost_compute.BOOTSTRAP.mean(short.cost)[1:])
+    assert container.lines[0].get_color() == common.SETTING_COLORS["Short"]
+    medians = [line for line in outbound.lines if line.get_markerfacecolor() == "none"]
+    assert [line.get_color() for line in medians] == [common.SETTING_COLORS["Short"], common.SETTING_COLORS["Long"]]
     assert medians[0].get_xdata()[0] == pytest.approx(short.comp_s.median())
+    assert medians[0].get_marker() == container.lines[0].get_marker() != medians[1].get_marker()
+    legend = [text.get_text() for text in fig.legends[0].get_texts()]
+    assert legend == ["Short (n = 10)", "Long (n = 10)", "mean, 95 % CI of the mean", "median"]
+    assert all(ax.get_legend() is None for ax in fig.axes)  # the legend covers no data
     common.save_figure(fig, tmp_path / "fig06.png", dpi=50)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["fig06.png", "legs.csv"]
 
@@ -72,6 +78,8 @@ def test_snapshot_figure_from_a_synthetic_trace(tmp_path) -> None:
     titles = [ax.get_title() for ax in fig.axes if ax.get_visible()]
     # half of 9.95 s is 4.975 s: the last sample before it is t[99] (outbound), the end t[199] (return)
     assert titles == [f"t = {t[99]:.1f} s (there), T_h = 3.0 s", f"t = {t[199]:.1f} s (back), T_h = 3.0 s"]
+    assert all((ax.get_xlabel(), ax.get_ylabel()) == ("x [m]", "y [m]") for ax in fig.axes)
+    assert all(ax.get_legend() is None for ax in fig.axes) and len(fig.legends) == 1  # legend outside the panels
 
 
 def test_write_figure4_outputs(tmp_path) -> None:

@@ -1,8 +1,9 @@
 """Figures 6-8: final trajectory cost vs total compute of one navigation scenario (Sec. V.A).
 
-One panel per leg (outbound, return), one point per horizon setting: coloured marker at the
-mean over seeds, error bars of 3 standard deviations in both directions, dark marker at the
-median (as in the paper).  The figures differ by scenario and title only (``arhc.manifest``).
+One panel per leg (outbound, return), one colour and marker shape per horizon setting: a filled
+marker at the mean over seeds with the 95 % bootstrap confidence interval of the mean on both
+axes, an open marker at the median.  The intervals of the mean, not the spread of the runs, are
+what separates the settings.  The figures differ by scenario and title only (``arhc.manifest``).
 """
 
 from __future__ import annotations
@@ -10,13 +11,49 @@ from __future__ import annotations
 from pathlib import Path
 
 import matplotlib.pyplot as plt
-import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
 
+from arhc.aggregate import Bootstrap
 from arhc.figures.common import SETTING_COLORS
 
 LEG_TITLES = {"there": "outbound", "back": "return"}
+SETTING_MARKERS = {"Short": "o", "Long": "s", "Adapt0": "^", "Adapt1": "v", "Adapt2": "D", "Adapt3": "P"}
+#: Seeded: the same legs give the same intervals to the digit.
+BOOTSTRAP = Bootstrap(resamples=2000)
+POINT = {"linestyle": "none", "markersize": 7}
+
+
+def style(setting: str) -> dict[str, str]:
+    """Colour and marker shape of a setting (grey circle if it has none)."""
+    return {"color": SETTING_COLORS.get(setting, "0.4"), "marker": SETTING_MARKERS.get(setting, "o")}
+
+
+def mean_and_error(values: pd.Series) -> tuple[float, list[list[float]]]:
+    """Bootstrap mean of ``values`` and its 95 % interval as matplotlib error lengths ``[[below], [above]]``."""
+    mean, low, high = BOOTSTRAP.mean(values.to_numpy(float))
+    return mean, [[mean - low], [high - mean]]
+
+
+def draw_setting(ax: plt.Axes, setting: str, group: pd.DataFrame) -> None:
+    """Mean with its confidence intervals (filled) and median (open) of one setting's legs."""
+    comp, comp_err = mean_and_error(group["comp_s"])
+    cost, cost_err = mean_and_error(group["cost"])
+    marker = POINT | style(setting)
+    ax.errorbar(comp, cost, xerr=comp_err, yerr=cost_err, capsize=3, linewidth=1.2, zorder=3, **marker)
+    median = group["comp_s"].median(), group["cost"].median()
+    ax.plot(*median, markerfacecolor="none", markeredgewidth=1.3, zorder=4, **marker)
+
+
+def legend_handles(frame: pd.DataFrame) -> list[Line2D]:
+    """One entry per setting (with its number of seeds), then the meaning of filled and open markers."""
+    seeds = frame.groupby("setting", sort=False)["seed"].nunique()
+    handles = [Line2D([], [], label=f"{setting} (n = {n})", **POINT, **style(setting)) for setting, n in seeds.items()]
+    return handles + [
+        Line2D([], [], marker="o", color="0.3", label="mean, 95 % CI of the mean", **POINT),
+        Line2D([], [], marker="o", color="0.3", markerfacecolor="none", label="median", **POINT),
+    ]
 
 
 def render(legs: str | Path, title: str) -> Figure:
@@ -27,33 +64,26 @@ def render(legs: str | Path, title: str) -> Figure:
     legs : str or Path
         Legs frame of the scenario (``report/data/<scenario>/legs.csv``).
     title : str
-        Its title; the figure's title is ``"<title>: mean ± 3σ (coloured), median (black)"``.
+        Its title; the figure's title is ``"<title>: mean with 95 % CI (filled), median (open)"``.
 
     Returns
     -------
     Figure
-        One panel per leg present, outbound then return.
+        One panel per leg present, outbound then return; the legend below the panels.
     """
     frame = pd.read_csv(legs)
     legs_present = [leg for leg in LEG_TITLES if leg in set(frame["leg"])]
     if not legs_present:
         raise ValueError(f"{legs}: no 'there'/'back' legs to plot")
-    fig, axes = plt.subplots(1, len(legs_present), figsize=(5.2 * len(legs_present), 4.2), squeeze=False, constrained_layout=True)
+    size = (5.2 * len(legs_present), 4.6)
+    fig, axes = plt.subplots(1, len(legs_present), figsize=size, squeeze=False, constrained_layout=True)
     for ax, leg in zip(axes.flat, legs_present):
         for setting, group in frame[frame["leg"] == leg].groupby("setting", sort=False):
-            comp, cost = group["comp_s"].to_numpy(float), group["cost"].to_numpy(float)
-            color = SETTING_COLORS.get(setting, "0.4")
-            spread = 3 * np.array([np.std(comp, ddof=1), np.std(cost, ddof=1)]) if len(group) > 1 else np.zeros(2)
-            ax.errorbar(
-                comp.mean(), cost.mean(), xerr=spread[0], yerr=spread[1],
-                fmt="o", color=color, markersize=7, capsize=3, linewidth=1, label=f"{setting} (n = {len(group)})",
-            )
-            ax.plot(np.median(comp), np.median(cost), "s", color="black", markersize=4, zorder=5)
+            draw_setting(ax, setting, group)
         ax.set_title(LEG_TITLES[leg])
         ax.set_xlabel("total planner compute per leg [CPU s]")
-        ax.set_ylabel("final trajectory cost")
+        ax.set_ylabel("final trajectory cost (dimensionless)")
         ax.grid(alpha=0.3)
-    axes.flat[0].plot([], [], "s", color="black", markersize=4, label="median")
-    axes.flat[0].legend(fontsize=7)
-    fig.suptitle(f"{title}: mean ± 3σ (coloured), median (black)", fontsize=10)
+    fig.legend(handles=legend_handles(frame), loc="outside lower center", ncol=4, fontsize=8, frameon=False)
+    fig.suptitle(f"{title}: mean with 95 % CI (filled), median (open)", fontsize=10)
     return fig
