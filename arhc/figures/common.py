@@ -18,6 +18,7 @@ matplotlib.use("Agg")
 
 import matplotlib.pyplot as plt  # noqa: E402  (after the backend is chosen)
 import numpy as np  # noqa: E402
+from matplotlib.axes import Axes  # noqa: E402
 from matplotlib.collections import EllipseCollection  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 from matplotlib.patches import Wedge  # noqa: E402
@@ -161,3 +162,11 @@ def draw_forest_panel(ax: plt.Axes, arrays: dict[str, NDArray[Any]], result: dic
     ax.set_aspect("equal")
     ax.set_title(f"t = {arrays['t'][k]:.1f} s ({leg_name(result, int(arrays['leg'][k]))}){horizon}", fontsize=9)
     ax.tick_params(labelsize=7)
+
+
+def label_panels(fig: Figure, axes: Sequence[Axes]) -> None:
+    """Axis labels in metres on every map panel and one legend below the panels (covering no data)."""
+    for ax in axes:
+        ax.set_xlabel("x [m]", fontsize=8)
+        ax.set_ylabel("y [m]", fontsize=8)
+    fig.legend(*axes[0].get_legend_handles_labels(), loc="outside lower center", ncol=6, fontsize=8, frameon=False)

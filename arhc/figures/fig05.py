@@ -12,7 +12,7 @@ from pathlib import Path
 
 from matplotlib.figure import Figure
 
-from arhc.figures.common import draw_forest_panel, grid, load_run, single, snapshot_times
+from arhc.figures.common import draw_forest_panel, grid, label_panels, load_run, single, snapshot_times
 
 
 def render(traces: Sequence[str | Path], results: Sequence[str | Path], snapshots: Sequence[float]) -> Figure:
@@ -35,8 +35,6 @@ def render(traces: Sequence[str | Path], results: Sequence[str | Path], snapshot
     fig, axes = grid(len(times))
     for ax, t in zip(axes, times):
         draw_forest_panel(ax, arrays, result, t)
-        ax.set_xlabel("x [m]", fontsize=8)
-        ax.set_ylabel("y [m]", fontsize=8)
-    fig.legend(*axes[0].get_legend_handles_labels(), loc="outside lower center", ncol=6, fontsize=8, frameon=False)
+    label_panels(fig, axes)
     fig.suptitle(f"Navigation, {result['scenario']} {result['setting']}, seed {result['seed']}", fontsize=11)
     return fig

@@ -1,7 +1,7 @@
 """Figure 9: snapshots of one exploration run (Sec. V.B, Adapt1).
 
 Every tree starts with a prior estimate (3-sigma ellipses of P0 = 40 I m^2); the ellipses
-shrink where the aircraft has looked.
+shrink where the aircraft has looked.  The legend sits below the panels, so it covers no tree.
 """
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ from pathlib import Path
 
 from matplotlib.figure import Figure
 
-from arhc.figures.common import draw_forest_panel, grid, load_run, single, snapshot_times
+from arhc.figures.common import draw_forest_panel, grid, label_panels, load_run, single, snapshot_times
 
 
 def render(traces: Sequence[str | Path], results: Sequence[str | Path], snapshots: Sequence[float]) -> Figure:
@@ -21,6 +21,6 @@ def render(traces: Sequence[str | Path], results: Sequence[str | Path], snapshot
     fig, axes = grid(len(times))
     for ax, t in zip(axes, times):
         draw_forest_panel(ax, arrays, result, t, goal=False)
-    axes[0].legend(loc="lower left", fontsize=6, framealpha=0.8)
+    label_panels(fig, axes)
     fig.suptitle(f"Exploration, {result['setting']}, seed {result['seed']}", fontsize=11)
     return fig
