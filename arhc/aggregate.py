@@ -383,24 +383,14 @@ def format_number(x: Any) -> str:
     return f"{x:.3g}"
 
 
-def _cell_text(cell: Mapping[str, Any]) -> str:
-    """``ours [CI] med m · paper p`` (inputs: ``ours · paper p``)."""
-    text = format_number(cell["value"])
-    if not pd.isna(cell.get("ci_low")):
-        text += f" [{format_number(cell['ci_low'])}, {format_number(cell['ci_high'])}]"
-    if not pd.isna(cell.get("median")):
-        text += f" med {format_number(cell['median'])}"
-    return f"{text} · paper {format_number(cell['paper'])}"
-
-
 def cells_markdown(cells: pd.DataFrame) -> str:
-    """Wide Markdown table: one row per table row, each cell ours beside the paper's value."""
-    columns = list(dict.fromkeys(cells["column"]))
-    lines = ["| | " + " | ".join(columns) + " |", "|" + "---|" * (len(columns) + 1)]
-    for row in dict.fromkeys(cells["row"]):
-        here = cells[cells["row"] == row].set_index("column")
-        out = [str(row)] + [_cell_text(here.loc[column]) if column in here.index else "" for column in columns]
-        lines.append("| " + " | ".join(out) + " |")
+    """Markdown with one line per cell and one quantity per column: ours, its CI, median, the paper's."""
+    lines = ["| row | column | ours (mean) | 95 % CI of the mean | median | paper |", "|---|---|---:|---:|---:|---:|"]
+    for cell in cells.to_dict("records"):
+        ci = "" if pd.isna(cell.get("ci_low")) else f"[{format_number(cell['ci_low'])}, {format_number(cell['ci_high'])}]"
+        median = "" if pd.isna(cell.get("median")) else format_number(cell["median"])
+        lines.append(f"| {cell['row']} | {cell['column']} | {format_number(cell['value'])} | {ci} | {median} | "
+                     f"{format_number(cell['paper'])} |")
     return "\n".join(lines) + "\n"
 
 

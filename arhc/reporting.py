@@ -209,7 +209,7 @@ def tolerance_section(cells: pd.DataFrame, reruns: pd.DataFrame) -> str:
 
 
 def tables_section(tables: Sequence[str | Path]) -> str:
-    out = ["## Tables 1-6\n", "Cells: ours = mean over seeds [95% bootstrap CI of the mean] and median (med), then the paper's value as printed. "
+    out = ["## Tables 1-6\n", "One line per cell: ours (the mean over seeds), its 95% bootstrap CI and the median, then the paper's value as printed. "
            "Compute is compared as the ratio to Short (`comp_*_ratio`), never in seconds.\n"]
     for path in map(Path, tables):
         out.append(f"### {TABLES[path.stem].heading}\n\n{path.read_text()}\nCSV: `report/tables/{path.stem}.csv`\n")

@@ -159,9 +159,10 @@ def test_summary_and_markdown(nav_frame: pd.DataFrame) -> None:
     assert text.count("\n") == 2 + len(SETTINGS) * 2
     cells = aggregate.table2(nav_frame, PARAMS, {s: {"w1": 0, "w2": 0, "w3": 0, "cost_there": 1, "comp_there": 1, "cost_back": 1, "comp_back": 1} for s in SETTINGS}, Bootstrap(resamples=100))
     md = aggregate.cells_markdown(cells)
-    assert md.splitlines()[0].startswith("| | w1 | w2 | w3 | cost_there")
-    assert "4,002 [" in md and "· paper 1" in md
-    assert len(md.splitlines()) == 2 + len(SETTINGS)
+    assert md.splitlines()[0] == "| row | column | ours (mean) | 95 % CI of the mean | median | paper |"
+    assert len(md.splitlines()) == 2 + len(cells)  # one line per cell
+    (line,) = [line for line in md.splitlines() if line.startswith("| Adapt1 | cost_there |")]
+    assert line.split(" | ")[2:] == ["4,002", line.split(" | ")[3], "4,002", "1 |"] and line.split(" | ")[3].startswith("[")
 
 
 def test_write_table_is_atomic_and_complete(tmp_path, nav_frame: pd.DataFrame) -> None:
