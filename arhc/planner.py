@@ -1,7 +1,7 @@
 """Trajectory optimiser of the ARHC planner: random-search initial guess, then SQP (paper Sec. V).
 
 The paper minimises eq. 6 with Matlab's ``fmincon`` (SQP) from an initial condition found by
-random search.  :func:`plan` does the same with one of two backends behind one interface; both
+random search.  :func:`plan` does the same with one of three backends behind one interface; all
 minimise the same ``J`` (:mod:`arhc.costs`) and report it at the returned plan.
 
 * ``"slsqp"`` -- ``scipy.optimize.minimize(method="SLSQP")``, the counterpart of ``fmincon``.
@@ -9,6 +9,9 @@ minimise the same ``J`` (:mod:`arhc.costs`) and report it at the returned plan.
   region is posed as inequality constraints ``d^T A d >= r_barrier^2`` at every stage that can
   reach an obstacle (the exact-penalty equivalent: a feasible plan has ``J_safe = 0``) with
   analytic Jacobians, and the objective handed to SLSQP is ``J_u + J_nav + J_info``.
+* ``"slsqp-fd"`` -- the same SLSQP, objective, constraints and starts, with gradients and
+  Jacobians by forward differences (what fmincon does by default): the counterpart of the
+  paper's compute effort, whose cost grows with the number of stages.
 * ``"scp"`` -- sequential convex programming with cvxpy + Clarabel: around the iterate, a
   convex quadratic model of ``J_u + J_nav`` (the exact Hessian, with the barrier multipliers'
   curvature of the Lagrangian, negative eigenvalues clipped), ``J_info`` linearised, the
@@ -54,7 +57,7 @@ from arhc.costs import (
 )
 from arhc.dynamics import rollout, step, wrap_angle
 
-BACKENDS = ("slsqp", "scp")
+BACKENDS = ("slsqp", "slsqp-fd", "scp")
 
 #: SLSQP ftol on the objective normalised to unit mean curvature (``_curvature_scale``).  The default
 #: (1e-6) stops early (docs/design.md#planner-initial-guess-and-solver: ~0.98x the start cost); this one converges to the reference.
@@ -150,8 +153,10 @@ def plan(
     best: tuple[float, NDArray[np.float64], bool, str] | None = None
     n_iterations = 0
     for initial in distinct_starts(model, candidates, costs, n_starts):
-        if backend == "slsqp":
-            iterate, converged, used, message = _solve_slsqp(model, initial, max_iterations, tolerance or SLSQP_FTOL)
+        if backend in ("slsqp", "slsqp-fd"):
+            iterate, converged, used, message = _solve_slsqp(
+                model, initial, max_iterations, tolerance or SLSQP_FTOL, analytic=backend == "slsqp"
+            )
         else:
             iterate, converged, used, message = _solve_scp(model, initial, max_iterations, tolerance or SCP_TOLERANCE)
         n_iterations += used
@@ -312,8 +317,10 @@ def _curvature_scale(model: CostModel, u: NDArray[np.float64]) -> float:
 
 
 def _solve_slsqp(
-    model: CostModel, initial: NDArray[np.float64], max_iterations: int | None, tolerance: float
+    model: CostModel, initial: NDArray[np.float64], max_iterations: int | None, tolerance: float, analytic: bool = True
 ) -> tuple[NDArray[np.float64], bool, int, str]:
+    """SLSQP from ``initial``; ``analytic=False`` lets scipy difference the objective and the
+    constraints (forward differences, as fmincon does by default) instead of the exact gradients."""
     stage, obstacle = model.reachable_pairs()
     scale = _curvature_scale(model, initial)
     form = constrained_form(_without_safety(model), model, stage, obstacle, scale, BARRIER_MARGIN)
@@ -327,13 +334,13 @@ def _solve_slsqp(
         return last[1]
 
     options = {"maxiter": SLSQP_MAX_ITERATIONS if max_iterations is None else max_iterations, "ftol": tolerance}
-    barrier = {"type": "ineq", "fun": lambda u: at(u)[2], "jac": lambda u: at(u)[3]}
+    barrier = {"type": "ineq", "fun": lambda u: at(u)[2], **({"jac": lambda u: at(u)[3]} if analytic else {})}
     cons = [barrier] if len(stage) else []
     try:
         result = scipy.optimize.minimize(
             lambda u: at(u)[0],
             initial,
-            jac=lambda u: at(u)[1],
+            jac=(lambda u: at(u)[1]) if analytic else None,
             method="SLSQP",
             bounds=scipy.optimize.Bounds(-model.omega_max, model.omega_max),
             constraints=cons,

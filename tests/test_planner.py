@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import sys
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -124,3 +127,16 @@ def test_bad_arguments_are_named() -> None:
         plan(problem, n_starts=0)
     with pytest.raises(ValueError, match="max_iterations"):
         plan(problem, max_iterations=-1)
+
+
+def test_finite_difference_backend_reaches_the_analytic_optimum() -> None:
+    """``slsqp-fd`` (fmincon's default gradients) ends where the analytic SLSQP does (benchmark instances)."""
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
+    from bench_planner import instances  # the benchmark's seeded forest problems
+
+    gaps = []
+    for problem in instances(8, 10, seed=3):
+        analytic = plan(problem, backend="slsqp", rng=np.random.default_rng(1))
+        differenced = plan(problem, backend="slsqp-fd", rng=np.random.default_rng(1))
+        gaps.append(abs(differenced.cost - analytic.cost) / max(abs(analytic.cost), 1.0))
+    assert np.median(gaps) < 1e-9 and max(gaps) < 1e-6  # measured: median 3e-13, max 9e-12
