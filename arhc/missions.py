@@ -97,12 +97,6 @@ def check_scenario(scenario: str) -> None:
         raise ValueError(f"unknown scenario {scenario!r}; choose one of {sorted(SCENARIOS)}")
 
 
-def default_params(scenario: str) -> dict[str, Any]:
-    """A deep copy of the scenario's default parameters."""
-    check_scenario(scenario)
-    return parameters.defaults(SCENARIOS[scenario].params)
-
-
 def resolve_params(scenario: str, params: dict[str, Any] | None) -> dict[str, Any]:
     """Defaults overridden by ``params``, every value checked (``parameters.resolve``).
 

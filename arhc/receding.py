@@ -41,15 +41,16 @@ class ReplanSchedule:
     control_fraction: float = 0.2
     magnitude: bool = False
     control_from_plan: bool = True
-    plan_age: float = 0.0
-    steps_left: int = 0
-    t_plan: float = 0.0
-    replans: int = 0
-    fallbacks: int = 0
-    comp_s: float = 0.0
-    replan_times: list[float] = field(default_factory=list)
-    horizons: list[float] = field(default_factory=list)
-    triggers: list[bool] = field(default_factory=list)
+    # state of the current plan, and the leg's log and planner counts
+    plan_age: float = field(default=0.0, init=False)
+    steps_left: int = field(default=0, init=False)
+    t_plan: float = field(default=0.0, init=False)
+    replans: int = field(default=0, init=False)
+    fallbacks: int = field(default=0, init=False)
+    comp_s: float = field(default=0.0, init=False)
+    replan_times: list[float] = field(default_factory=list, init=False)
+    horizons: list[float] = field(default_factory=list, init=False)
+    triggers: list[bool] = field(default_factory=list, init=False)
 
     def due(self, triggered: bool) -> bool:
         """A re-plan is due at the end of the control horizon or on a trigger."""

@@ -85,13 +85,7 @@ class GroundTruth:
 
     def clearance(self, point: NDArray[np.float64]) -> float:
         """Distance from ``point`` to the nearest true trunk surface [m] (``inf`` without landmarks)."""
-        if len(self.landmarks) == 0:
-            return float(self._forest.clearance(point))
-        # Forest.clearance for one point, bit for bit: the squared distances summed as norm does
-        # (two terms), and sqrt taken once after the minimum (sqrt is monotone and correctly rounded).
-        offset = point - self.landmarks
-        squared = offset * offset
-        return float(np.sqrt((squared[:, 0] + squared[:, 1]).min()) - self.trunk_radius)
+        return float(self._forest.clearance(point))
 
 
 class ClosedLoop:
@@ -158,10 +152,7 @@ class ClosedLoop:
         result = plan(self._problem(leg, stages), backend=self.cfg.backend, warm_start=warm, rng=self.rng_planner)
         schedule.replanned(self.t, stages, triggered, result.cpu_s, int(result.fallback))
         if self.record:
-            self.log["replan_t"].append(self.t)
-            self.log["replan_horizon_s"].append(stages * self.cfg.ts)
             self.log["replan_plan"].append(result.poses)
-            self.log["replan_new_landmark"].append(triggered)
         return result
 
     # -- one leg ------------------------------------------------------------------------------
@@ -190,7 +181,7 @@ class ClosedLoop:
             position = self.true_pose[:2]
             cost_goal = goal_fixed if goal_fixed is not None else self._goal(leg)
             if cost_goal is None:
-                cost += w_u0 * u2**2 + 0.0
+                cost += w_u0 * u2**2
             else:
                 ex, ey = (position - cost_goal).tolist()
                 cost += w_u0 * u2**2 + w_nav0 * (ex * ex + ey * ey)  # = np.sum(e ** 2): two terms, no order to keep
@@ -210,6 +201,10 @@ class ClosedLoop:
                     reached = True
                     if leg.stop_at_goal:
                         break
+        if self.record:  # the schedule's re-plan log, leg after leg
+            self.log["replan_t"] += schedule.replan_times
+            self.log["replan_horizon_s"] += schedule.horizons
+            self.log["replan_new_landmark"] += schedule.triggers
         return LegResult(
             name=leg.name,
             cost=cost,

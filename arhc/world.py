@@ -41,6 +41,11 @@ class Forest:
         points = np.asarray(points, dtype=float)
         if len(self.positions) == 0:
             return np.full(points.shape[:-1], np.inf)
+        if points.ndim == 1:
+            # one point (the 20 Hz truth): the batch value below, bit for bit, without norm's overhead
+            # (the two squares summed as norm does, sqrt once after the minimum: monotone, correctly rounded)
+            squared = (points - self.positions) ** 2
+            return np.sqrt((squared[:, 0] + squared[:, 1]).min()) - self.trunk_radius
         d = np.linalg.norm(points[..., None, :] - self.positions, axis=-1)
         return d.min(axis=-1) - self.trunk_radius
 
