@@ -227,6 +227,12 @@ def weights_table(table: str, params: Mapping[str, Mapping[str, Any]], paper: Ma
     return pd.DataFrame(cells, columns=CELL_COLUMNS)
 
 
+#: Measures of the planner's compute effort (column prefix of Table 2's ratios -> leg metric).
+#: The paper's is Matlab CPU seconds of an interpreted cost loop (one pass over the stages per
+#: evaluation): ``stage_evaluations`` counts that work; ``comp_s`` is this implementation's CPU.
+COMPUTE_MEASURES = {"comp": "comp_s", "evals": "evaluations", "stage_evals": "stage_evaluations"}
+
+
 def table2(frame: pd.DataFrame, params: Mapping[str, Mapping[str, Any]], paper: Mapping[str, Any], boot: Bootstrap) -> pd.DataFrame:
     """Table 2 (nav-fixed): horizon presets (as the runs recorded them), mean final cost and compute per leg, compute / Short."""
     cells = []
@@ -244,22 +250,25 @@ def table2(frame: pd.DataFrame, params: Mapping[str, Mapping[str, Any]], paper: 
             if row == "Short":
                 continue
             for leg in ("there", "back"):
-                comp, short = metric_values(frame, row, leg, "comp_s"), metric_values(frame, "Short", leg, "comp_s")
-                paired = pd.concat([comp, short], axis=1, join="inner")
-                ratio, low, high = boot.ratio_of_means(paired.iloc[:, 0], paired.iloc[:, 1])
-                cells.append(
-                    {
-                        "table": "table2",
-                        "row": row,
-                        "column": f"comp_{leg}_ratio",
-                        "statistic": "ratio of means to Short",
-                        "value": ratio,
-                        "paper": paper[row][f"comp_{leg}"] / paper["Short"][f"comp_{leg}"],
-                        "n": len(paired.dropna()),
-                        "ci_low": low,
-                        "ci_high": high,
-                    }
-                )
+                for prefix, metric in COMPUTE_MEASURES.items():
+                    if metric not in frame:  # results of a version without work counts
+                        continue
+                    comp, short = metric_values(frame, row, leg, metric), metric_values(frame, "Short", leg, metric)
+                    paired = pd.concat([comp, short], axis=1, join="inner")
+                    ratio, low, high = boot.ratio_of_means(paired.iloc[:, 0], paired.iloc[:, 1])
+                    cells.append(
+                        {
+                            "table": "table2",
+                            "row": row,
+                            "column": f"{prefix}_{leg}_ratio",
+                            "statistic": f"ratio of mean {metric} to Short",
+                            "value": ratio,
+                            "paper": paper[row][f"comp_{leg}"] / paper["Short"][f"comp_{leg}"],
+                            "n": len(paired.dropna()),
+                            "ci_low": low,
+                            "ci_high": high,
+                        }
+                    )
     return pd.DataFrame(cells, columns=CELL_COLUMNS)
 
 
@@ -394,7 +403,7 @@ def cells_markdown(cells: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n"
 
 
-SUMMARY_METRICS = ("cost", "comp_s", "replans", "fallback_rate", "mean_horizon_s", "min_clearance_m", "sim_time_s", "info_cost")
+SUMMARY_METRICS = ("cost", "comp_s", "evaluations", "stage_evaluations", "replans", "fallback_rate", "mean_horizon_s", "min_clearance_m", "sim_time_s", "info_cost")
 
 
 def summary_markdown(summary: pd.DataFrame) -> str:

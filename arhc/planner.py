@@ -37,6 +37,7 @@ from __future__ import annotations
 import functools
 import time
 from dataclasses import dataclass, replace
+from typing import NamedTuple
 
 import numpy as np
 import scipy.optimize
@@ -86,6 +87,11 @@ class PlanResult:
     breakdown : its four terms.
     fallback : the optimiser failed, did not converge, or ended worse than the initial guess.
     n_iterations : optimiser iterations (SLSQP major iterations, SCP subproblems solved).
+    n_evaluations : evaluations of the cost function, i.e. rollouts of one ``N``-stage plan
+        with its costs (and constraints): random-search candidates, every point the optimiser
+        asks for (finite-difference points included) and the final comparisons.  Unlike
+        ``cpu_s`` it does not depend on the machine or the interpreter.
+    n_optimiser_evaluations : the part of ``n_evaluations`` the optimiser asked for.
     cpu_s : CPU time of the whole call (``time.process_time``), random search included.
     poses : (N + 1, 3) predicted poses along ``turn_rates`` (index 0: the start pose).
     backend : the backend used.
@@ -97,6 +103,8 @@ class PlanResult:
     breakdown: CostBreakdown
     fallback: bool
     n_iterations: int
+    n_evaluations: int
+    n_optimiser_evaluations: int
     cpu_s: float
     poses: NDArray[np.float64]
     backend: str
@@ -152,14 +160,17 @@ def plan(
     costs = evaluate_batch(model, candidates).sum(axis=1)
     best: tuple[float, NDArray[np.float64], bool, str] | None = None
     n_iterations = 0
-    for initial in distinct_starts(model, candidates, costs, n_starts):
+    n_optimiser_evaluations = 0
+    starts = distinct_starts(model, candidates, costs, n_starts)
+    n_starts_used = len(starts)
+    for initial in starts:
         if backend in ("slsqp", "slsqp-fd"):
-            iterate, converged, used, message = _solve_slsqp(
-                model, initial, max_iterations, tolerance or SLSQP_FTOL, analytic=backend == "slsqp"
-            )
+            solve = _solve_slsqp(model, initial, max_iterations, tolerance or SLSQP_FTOL, analytic=backend == "slsqp")
         else:
-            iterate, converged, used, message = _solve_scp(model, initial, max_iterations, tolerance or SCP_TOLERANCE)
-        n_iterations += used
+            solve = _solve_scp(model, initial, max_iterations, tolerance or SCP_TOLERANCE)
+        iterate, converged, message = solve.iterate, solve.converged, solve.message
+        n_iterations += solve.iterations
+        n_optimiser_evaluations += solve.evaluations
         iterate = np.clip(iterate, -model.omega_max, model.omega_max)
         cost, initial_cost = evaluate(model, iterate)[0], evaluate(model, initial)[0]
         improved = bool(np.isfinite(cost) and cost <= initial_cost)
@@ -174,6 +185,9 @@ def plan(
         breakdown=evaluate(model, iterate)[2],
         fallback=not optimised,
         n_iterations=n_iterations,
+        # the random search, the optimiser, iterate vs start (2 per start) and the final breakdown
+        n_evaluations=len(candidates) + n_optimiser_evaluations + 2 * n_starts_used + 1,
+        n_optimiser_evaluations=n_optimiser_evaluations,
         cpu_s=time.process_time() - start,
         poses=rollout(problem.pose, iterate, problem.speed, problem.ts),
         backend=backend,
@@ -316,21 +330,32 @@ def _curvature_scale(model: CostModel, u: NDArray[np.float64]) -> float:
     return 1.0 / max(curvature, 1e-9)
 
 
+class Solve(NamedTuple):
+    """What one optimiser start returns: its last iterate and how much work it took."""
+
+    iterate: NDArray[np.float64]
+    converged: bool
+    iterations: int
+    evaluations: int  # cost-function evaluations (rollouts of the plan), see ``PlanResult``
+    message: str
+
+
 def _solve_slsqp(
     model: CostModel, initial: NDArray[np.float64], max_iterations: int | None, tolerance: float, analytic: bool = True
-) -> tuple[NDArray[np.float64], bool, int, str]:
+) -> Solve:
     """SLSQP from ``initial``; ``analytic=False`` lets scipy difference the objective and the
     constraints (forward differences, as fmincon does by default) instead of the exact gradients."""
     stage, obstacle = model.reachable_pairs()
     scale = _curvature_scale(model, initial)
     form = constrained_form(_without_safety(model), model, stage, obstacle, scale, BARRIER_MARGIN)
-    last: list = [None, None]
+    last: list = [None, None, 0]  # point, its values, evaluations so far
 
     def at(u: NDArray[np.float64]) -> tuple:
         # SLSQP asks for f, grad, g and jac at the same point separately: compute them once.
         key = u.tobytes()
         if key != last[0]:
             last[0], last[1] = key, form(u)
+            last[2] += 1
         return last[1]
 
     options = {"maxiter": SLSQP_MAX_ITERATIONS if max_iterations is None else max_iterations, "ftol": tolerance}
@@ -347,8 +372,8 @@ def _solve_slsqp(
             options=options,
         )
     except (ValueError, ArithmeticError) as error:
-        return initial, False, 0, f"SLSQP raised {error!r}"
-    return np.asarray(result.x, dtype=float), bool(result.success), int(result.nit), str(result.message)
+        return Solve(initial, False, 0, last[2], f"SLSQP raised {error!r}")
+    return Solve(np.asarray(result.x, dtype=float), bool(result.success), int(result.nit), last[2], str(result.message))
 
 
 class _ConvexSubproblem:
@@ -433,7 +458,9 @@ def _restore_feasibility(
 
 def _solve_scp(
     model: CostModel, initial: NDArray[np.float64], max_iterations: int | None, tolerance: float
-) -> tuple[NDArray[np.float64], bool, int, str]:
+) -> Solve:
+    """SCP from ``initial``; an evaluation is one linearisation or one cost of a point
+    (the few linearisations of the feasibility correction are not counted)."""
     n = model.n_stages
     max_iterations = 30 if max_iterations is None else max_iterations
     smooth = _without_safety(model)
@@ -467,12 +494,12 @@ def _solve_scp(
         sub.hi.value = np.minimum(model.omega_max - u, radius)
         solution = sub.solve()
         if solution is None:
-            return u, False, iteration + 1, f"subproblem failed: {sub.problem.status}"
+            return Solve(u, False, iteration + 1, 2 * iteration + 2, f"subproblem failed: {sub.problem.status}")
         du, duals = solution
         slack_penalty = SCP_SLACK_PENALTY * (np.maximum(h - g @ du, 0.0) - np.maximum(h, 0.0)).sum()
         predicted = -(float(np.sum((factor @ du) ** 2)) + float(gradient @ du) + slack_penalty)
         if predicted <= tolerance * (1.0 + abs(cost)) or np.max(np.abs(du)) < 1e-7:
-            return u, True, iteration + 1, "converged: predicted decrease below tolerance"
+            return Solve(u, True, iteration + 1, 2 * iteration + 2, "converged: predicted decrease below tolerance")
         candidate = _restore_feasibility(model, np.clip(u + du, -model.omega_max, model.omega_max), stage, obstacle)
         candidate_cost = evaluate(model, candidate)[0]
         ratio = (cost - candidate_cost) / predicted
@@ -485,5 +512,5 @@ def _solve_scp(
         elif ratio < 0.25:
             radius *= 0.5 if ratio > 0.1 else 0.25
         if radius < min_radius:
-            return u, True, iteration + 1, "converged: trust region collapsed"
-    return u, False, max_iterations, "iteration limit reached"
+            return Solve(u, True, iteration + 1, 2 * iteration + 3, "converged: trust region collapsed")
+    return Solve(u, False, max_iterations, 2 * max_iterations + 1, "iteration limit reached")

@@ -48,6 +48,9 @@ class ReplanSchedule:
     replans: int = field(default=0, init=False)
     fallbacks: int = field(default=0, init=False)
     comp_s: float = field(default=0.0, init=False)
+    evaluations: int = field(default=0, init=False)
+    optimiser_evaluations: int = field(default=0, init=False)
+    stage_evaluations: int = field(default=0, init=False)
     replan_times: list[float] = field(default_factory=list, init=False)
     horizons: list[float] = field(default_factory=list, init=False)
     triggers: list[bool] = field(default_factory=list, init=False)
@@ -66,8 +69,16 @@ class ReplanSchedule:
         """The unexecuted tail of the previous plan, ``stages`` long (``None`` without one)."""
         return None if previous is None else horizon.shift_plan(previous, self.plan_age, self.ts, stages)
 
-    def replanned(self, t: float, stages: int, triggered: bool, cpu_s: float, fallbacks: int) -> None:
-        """Record a new plan of ``stages`` made at time ``t`` and start its control horizon."""
+    def replanned(
+        self, t: float, stages: int, triggered: bool, cpu_s: float, fallbacks: int, evaluations: int, optimiser_evaluations: int
+    ) -> None:
+        """Record a new plan of ``stages`` made at time ``t`` and start its control horizon.
+
+        ``cpu_s`` and ``evaluations`` (cost-function evaluations, each a rollout of ``stages``;
+        ``optimiser_evaluations`` of them asked for by the optimiser, the rest by the random
+        search) are the planner's work for it: the leg's compute in seconds, in evaluations and
+        in stage-evaluations (evaluations x stages, the work of an interpreted cost loop).
+        """
         length = stages * self.ts
         self.steps_left = horizon.control_steps(length if self.control_from_plan else self.t_plan, self.dt,
                                                 self.control_fraction)
@@ -75,6 +86,9 @@ class ReplanSchedule:
         self.replans += 1
         self.fallbacks += fallbacks
         self.comp_s += cpu_s
+        self.evaluations += evaluations
+        self.optimiser_evaluations += optimiser_evaluations
+        self.stage_evaluations += evaluations * stages
         self.replan_times.append(t)
         self.horizons.append(length)
         self.triggers.append(triggered)

@@ -38,7 +38,10 @@ class LegResult:
     """The metrics of one leg (one phase of a mission), filled by the loop that flies it.
 
     ``cost`` is the leg's final trajectory cost (Tables 2 and 4) or, without a goal, its
-    information cost; ``comp_s`` the planner CPU seconds (the compute effort), ``replans`` and
+    information cost; ``comp_s`` the planner CPU seconds, ``evaluations`` its cost-function
+    evaluations (``optimiser_evaluations`` of them by the optimiser, the rest by the random
+    search) and ``stage_evaluations`` those times the plan's stages (the compute effort
+    counted, independent of the machine: docs/design.md#compute-counted), ``replans`` and
     ``fallbacks`` (re-plans that kept the random-search start) count planner calls;
     ``min_clearance_m`` is the closest true distance to a trunk surface (to the target in the
     intercept, to the target's centre in the standoff).  The last two fields only exist where
@@ -48,6 +51,9 @@ class LegResult:
     name: str
     cost: float
     comp_s: float
+    evaluations: int
+    optimiser_evaluations: int
+    stage_evaluations: int
     replans: int
     fallbacks: int
     reached: bool

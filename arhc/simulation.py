@@ -150,7 +150,8 @@ class ClosedLoop:
         stages = schedule.horizon(max(self.slam.speed, 1e-3), self.rate.rate, triggered)
         warm = schedule.warm_start(None if previous is None else previous.turn_rates, stages)
         result = plan(self._problem(leg, stages), backend=self.cfg.backend, warm_start=warm, rng=self.rng_planner)
-        schedule.replanned(self.t, stages, triggered, result.cpu_s, int(result.fallback))
+        schedule.replanned(self.t, stages, triggered, result.cpu_s, int(result.fallback), result.n_evaluations,
+                            result.n_optimiser_evaluations)
         if self.record:
             self.log["replan_plan"].append(result.poses)
         return result
@@ -209,6 +210,9 @@ class ClosedLoop:
             name=leg.name,
             cost=cost,
             comp_s=schedule.comp_s,
+            evaluations=schedule.evaluations,
+            optimiser_evaluations=schedule.optimiser_evaluations,
+            stage_evaluations=schedule.stage_evaluations,
             replans=schedule.replans,
             fallbacks=schedule.fallbacks,
             reached=reached or leg.goal_radius is None,  # a fixed-duration leg always completes

@@ -161,7 +161,10 @@ class StandoffPlanner:
         target_path = target_now + np.arange(1, paths.shape[-2])[:, None] * h * velocity
         return np.sum((paths[..., 1:, :2] - target_path) ** 2, axis=-1) - radius**2
 
-    def plan(self, pose, info, other_inv_r2, target_now, velocity, n, warm, rng) -> tuple[NDArray[np.float64], float]:
+    def plan(self, pose, info, other_inv_r2, target_now, velocity, n, warm, rng) -> tuple[NDArray[np.float64], bool, int, int]:
+        """One aircraft's plan, whether it fell back to the random search's best, and the
+        cost-function evaluations it took: all (the candidates, then every objective or
+        constraint call) and the optimiser's."""
         p = self.p
         target_path = target_now + np.arange(n + 1)[:, None] * p.ts * velocity
         base = propagated_trace(info, p.ts, n)
@@ -175,10 +178,14 @@ class StandoffPlanner:
         cost = self.objective(cands, pose, base, other, target_path)
         best = cands[np.lexsort((cost, violation))[0]]
 
+        calls = [len(cands)]
+
         def f(u):
+            calls[0] += 1
             return float(self.objective(u, pose, base, other, target_path))
 
         def g(u):
+            calls[0] += 1
             return self.standoff_gap(u, pose, target_now, velocity)
 
         res = minimize(f, best, method="SLSQP", bounds=[(-p.omega_max, p.omega_max)] * n,
@@ -186,8 +193,8 @@ class StandoffPlanner:
         u = np.clip(res.x, -p.omega_max, p.omega_max)
         ok = np.all(g(u) >= -1e-6) and np.isfinite(f(u))
         if not ok or (np.all(g(best) >= 0) and f(u) > f(best)):
-            return best, 1.0
-        return u, 0.0
+            return best, True, calls[0], calls[0] - len(cands)
+        return u, False, calls[0], calls[0] - len(cands)
 
 
 def run_standoff(params: StandoffParams, rng: np.random.Generator, record: bool = False) -> tuple[dict[str, Any], dict[str, Any]]:
@@ -218,15 +225,18 @@ def run_standoff(params: StandoffParams, rng: np.random.Generator, record: bool 
             n = schedule.horizon(p.speed, rate.rate, newly_seen)
             cpu0 = time.process_time()
             other = None
-            failed = 0
+            failed = evaluations = optimiser_evaluations = 0
             for a in range(len(poses)):
                 warm = schedule.warm_start(plans[a], n)
-                plans[a], fallback = planner.plan(poses[a], info, other, target[:2], target[2:], n, warm, rng)
+                plans[a], fallback, used, by_optimiser = planner.plan(poses[a], info, other, target[:2], target[2:], n, warm, rng)
                 failed += int(fallback)
+                evaluations += used
+                optimiser_evaluations += by_optimiser
                 path = dynamics.rollout(poses[a], plans[a], p.speed, p.ts)
                 contribution = inverse_square_ranges(path, target[:2] + np.arange(n + 1)[:, None] * p.ts * target[2:])
                 other = contribution[None] if other is None else np.vstack([other, contribution])
-            schedule.replanned(t, n, newly_seen, time.process_time() - cpu0, failed)
+            schedule.replanned(t, n, newly_seen, time.process_time() - cpu0, failed, evaluations,
+                                optimiser_evaluations)
             newly_seen = False
         for a in range(len(poses)):
             u2 = float(plans[a][schedule.stage(len(plans[a]))])
@@ -264,7 +274,9 @@ def run_standoff(params: StandoffParams, rng: np.random.Generator, record: bool 
     distances = np.array(distances)
     min_standoff = float(distances.min())
     leg = LegResult(
-        name="standoff", cost=float(np.sum(info_costs)), comp_s=schedule.comp_s, replans=schedule.replans,
+        name="standoff", cost=float(np.sum(info_costs)), comp_s=schedule.comp_s,
+        evaluations=schedule.evaluations,
+        optimiser_evaluations=schedule.optimiser_evaluations, stage_evaluations=schedule.stage_evaluations, replans=schedule.replans,
         fallbacks=schedule.fallbacks, reached=True, collisions=0, min_clearance_m=min_standoff, sim_time_s=t,
         mean_horizon_s=schedule.mean_horizon_s,
     )

@@ -89,6 +89,16 @@ table2:
     kind: deviates
     cells: [Long, Adapt0, Adapt1, Adapt2, Adapt3]
     reason: *compute_deviation
+  # The same ratio counted in work instead of seconds (arhc.aggregate.COMPUTE_MEASURES): cost
+  # evaluations, and stage-evaluations (evaluations x stages), the work of the paper's interpreted
+  # cost loop.  Same principle as the CPU-second ratio, stated before the counts existed.
+  evals_there_ratio: &work_ratio
+    kind: factor
+    cells: {Long: 2.0, Adapt0: 2.0, Adapt1: 2.0, Adapt2: 2.0, Adapt3: 2.0}
+    reason: *compute_regime
+  evals_back_ratio: *work_ratio
+  stage_evals_there_ratio: *work_ratio
+  stage_evals_back_ratio: *work_ratio
 
 table3:
   W_u0: &table3_weights

@@ -140,3 +140,39 @@ def test_finite_difference_backend_reaches_the_analytic_optimum() -> None:
         differenced = plan(problem, backend="slsqp-fd", rng=np.random.default_rng(1))
         gaps.append(abs(differenced.cost - analytic.cost) / max(abs(analytic.cost), 1.0))
     assert np.median(gaps) < 1e-9 and max(gaps) < 1e-6  # measured: median 3e-13, max 9e-12
+
+
+@pytest.mark.parametrize("backend", ("slsqp", "slsqp-fd"))
+def test_evaluation_count_is_every_call_of_the_cost_function(backend: str, monkeypatch: pytest.MonkeyPatch) -> None:
+    """``n_optimiser_evaluations`` equals the calls of the compiled cost form counted from outside;
+    ``n_evaluations`` adds the candidates, 2 comparisons per start and the final breakdown."""
+    import arhc.planner as planner
+
+    calls = []
+    real_form = planner.constrained_form
+
+    def counted_form(*args, **kwargs):
+        form = real_form(*args, **kwargs)
+
+        def wrapper(u):
+            calls.append(1)
+            return form(u)
+
+        return wrapper
+
+    monkeypatch.setattr(planner, "constrained_form", counted_form)
+    problem = PlanningProblem(pose=np.zeros(3), goal=np.array([270.0, 0.0]), obstacles=np.array([[25.0, 0.5]]))
+    result = plan(problem, backend, rng=np.random.default_rng(3), n_starts=1)
+    n_candidates = len(candidate_sequences(problem, np.random.default_rng(3), 128))
+    assert result.n_optimiser_evaluations == len(calls) > 0
+    assert result.n_evaluations == n_candidates + len(calls) + 2 + 1
+
+
+def test_finite_differences_cost_about_one_evaluation_per_stage_more_per_iteration() -> None:
+    """Forward differences need N extra points per gradient (objective and constraints each)."""
+    problem = PlanningProblem(pose=np.zeros(3), goal=np.array([270.0, 0.0]), obstacles=np.array([[25.0, 0.5]]))
+    analytic = plan(problem, "slsqp", rng=np.random.default_rng(3), n_starts=1)
+    differenced = plan(problem, "slsqp-fd", rng=np.random.default_rng(3), n_starts=1)
+    per_iteration = differenced.n_optimiser_evaluations / differenced.n_iterations
+    assert analytic.n_optimiser_evaluations / analytic.n_iterations < 3
+    assert problem.n_stages <= per_iteration <= 2 * problem.n_stages + 3

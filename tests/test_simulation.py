@@ -66,7 +66,7 @@ def test_schedule_replans_after_the_control_horizon_or_on_a_trigger() -> None:
     assert schedule.due(triggered=False)  # no plan yet
     stages = schedule.horizon(speed_hat=10.0, uncertainty_rate=0.0, triggered=False)
     assert stages == 10
-    schedule.replanned(0.0, stages, False, cpu_s=0.1, fallbacks=0)
+    schedule.replanned(0.0, stages, False, cpu_s=0.1, fallbacks=0, evaluations=10, optimiser_evaluations=4)
     for step in range(20):
         assert not schedule.due(triggered=False)
         assert schedule.stage(stages) == step // 10  # stage j covers [0.5 j, 0.5 (j + 1)) s
