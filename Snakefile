@@ -43,6 +43,7 @@ include: "workflow/rules/aggregate.smk"
 include: "workflow/rules/tables.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/check.smk"
+include: "workflow/rules/readings.smk"
 include: "workflow/rules/report.smk"
 
 
@@ -55,3 +56,4 @@ rule all:
     input:
         "report/index.md",
         ALL_PRODUCTS,
+        READING_PRODUCTS,

@@ -34,7 +34,11 @@ KEYS = ["scenario", "setting", "seed", "leg"]
 #: Result weight keys (``params["weights"]``) -> column names of Tables 1, 3 and 5.
 WEIGHT_COLUMNS = {"w_u0": "W_u0", "w_nav0": "W_nav0", "w_goal": "W_goal", "w_safe": "W_safe", "w_info0": "W_info0"}
 #: Columns computed from the paper's numbers rather than transcribed (compute relative to Short).
-DERIVED_COLUMNS = {"table2": ("comp_there_ratio", "comp_back_ratio")}
+#: Measures of the planner's compute effort (column prefix of Table 2's ratios -> leg metric).
+#: The paper's is Matlab CPU seconds of an interpreted cost loop (one pass over the stages per
+#: evaluation): ``stage_evaluations`` counts that work; ``comp_s`` is this implementation's CPU.
+COMPUTE_MEASURES = {"comp": "comp_s", "evals": "evaluations", "stage_evals": "stage_evaluations"}
+DERIVED_COLUMNS = {"table2": tuple(f"{prefix}_{leg}_ratio" for prefix in COMPUTE_MEASURES for leg in ("there", "back"))}
 CELL_COLUMNS = [
     "table", "row", "column", "statistic", "value", "paper", "n", "mean", "median", "std", "ci_low", "ci_high",
     "p025", "p975", "lower_bound",
@@ -225,12 +229,6 @@ def weights_table(table: str, params: Mapping[str, Mapping[str, Any]], paper: Ma
         for key, column in WEIGHT_COLUMNS.items()
     ]
     return pd.DataFrame(cells, columns=CELL_COLUMNS)
-
-
-#: Measures of the planner's compute effort (column prefix of Table 2's ratios -> leg metric).
-#: The paper's is Matlab CPU seconds of an interpreted cost loop (one pass over the stages per
-#: evaluation): ``stage_evaluations`` counts that work; ``comp_s`` is this implementation's CPU.
-COMPUTE_MEASURES = {"comp": "comp_s", "evals": "evaluations", "stage_evals": "stage_evaluations"}
 
 
 def table2(frame: pd.DataFrame, params: Mapping[str, Mapping[str, Any]], paper: Mapping[str, Any], boot: Bootstrap) -> pd.DataFrame:

@@ -39,6 +39,15 @@ _FOREST: dict[str, Param] = {
     "r_safe_m": Param(4.0, POSITIVE),
     "n_sigma": Param(3.0, POSITIVE),
     "backend": Param("slsqp", Choice(BACKENDS)),
+    "random_candidates": Param(128, Count()),  # assumed: random sequences of the initial-guess search (ref. 10 gives no size)
+    # assumed: the search also holds a lattice of manoeuvres and swerve-then-pursue sequences
+    # ("structured"); "random" is the plain random search of the paper's text
+    "initial_search": Param("structured", Choice(("structured", "random"))),
+    # assumed: range prior of a tree at first sight (the paper does not say how landmarks are
+    # initialised): from the detection geometry (arhc.slam), or N(first_sight_range_m, first_sight_sigma_m^2)
+    "first_sight_prior": Param("detection-geometry", Choice(("detection-geometry", "gaussian"))),
+    "first_sight_range_m": Param(42.5, POSITIVE),  # gaussian only
+    "first_sight_sigma_m": Param(5.0, POSITIVE),  # gaussian only
 }
 _SAFETY = Param("fixed", Choice(("fixed", "mahalanobis")))
 
@@ -71,6 +80,7 @@ PARAMS: dict[str, Spec] = {
         "start_heading_rad": Param(0.0, ANY_REAL),
         "target_m": Param([100.0, 50.0], POINT),  # true target position (Sec. V.C)
         "target_prior_sigma2_m2": Param(40.0, POSITIVE),  # assumed: estimate offset and P0 as in exploration
+        "target_prior_offset": Param("drawn", Choice(("drawn", "none"))),  # assumed: estimate offset ~ N(0, P0), or at the truth
         "camera_range_m": Param(110.0, POSITIVE),
         "duration_s": Param(13.0, POSITIVE),
         "goal_radius_m": Param(4.0, POSITIVE),  # assumed: terminal set around the target estimate, as the navigation goal region
@@ -123,6 +133,10 @@ def _forest_truth(p: dict[str, Any], rng: np.random.Generator, keep_clear: list[
 
 def _loop(p: dict[str, Any], setting: horizon.HorizonSetting, legs: tuple[Leg, ...], **kw: Any) -> LoopConfig:
     w = p["weights"]
+    if p.get("first_sight_prior") == "gaussian":
+        kw.update(range_prior=(p["first_sight_range_m"], p["first_sight_sigma_m"]), detection_geometry=False)
+    if "random_candidates" in p:
+        kw.update(n_candidates=p["random_candidates"], structured_search=p["initial_search"] == "structured")
     return LoopConfig(
         legs=legs,
         start_pose=(p["start_m"][0], p["start_m"][1], p["start_heading_rad"]),
@@ -163,7 +177,8 @@ def build_intercept(p: dict[str, Any], setting: str, rngs: dict[str, np.random.G
     w_info0, w_nav0 = INTERCEPT_CASES[setting]
     s2 = p["target_prior_sigma2_m2"]
     target = np.asarray(p["target_m"], dtype=float)
-    prior = target + rngs["prior"].normal(0.0, math.sqrt(s2), size=2)  # estimate offset ~ N(0, P0)
+    offset = rngs["prior"].normal(0.0, math.sqrt(s2), size=2)  # estimate offset ~ N(0, P0), drawn either way
+    prior = target + (offset if p["target_prior_offset"] == "drawn" else 0.0)
     truth = GroundTruth(target[None, :], trunk_radius=0.0, prior_means=prior[None, :], prior_covs=s2 * np.eye(2)[None])
     # Table 6 lists only W_info0 and W_nav0: no control cost (as in Table 5), no safety on the target
     q = {**p, "weights": {"w_u0": 0.0, "w_nav0": w_nav0, "w_goal": w_nav0, "w_safe": 0.0, "w_info0": w_info0}}

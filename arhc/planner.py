@@ -120,6 +120,7 @@ def plan(
     n_starts: int | None = None,
     max_iterations: int | None = None,
     tolerance: float | None = None,
+    structured: bool = True,
 ) -> PlanResult:
     """Optimise the turn-rate sequence of one re-plan (eq. 5).
 
@@ -140,6 +141,8 @@ def plan(
     tolerance : convergence tolerance (default ``SLSQP_FTOL`` or ``SCP_TOLERANCE``): SLSQP's
         ``ftol`` on the curvature-normalised objective; for SCP the predicted decrease
         relative to ``1 + |J|`` below which it stops.
+    structured : include the lattice and swerve-then-pursue candidates (``candidate_sequences``);
+        ``False`` leaves a plain random search (and the warm start), as the paper describes it.
     """
     start = time.process_time()
     if backend not in BACKENDS:
@@ -156,7 +159,9 @@ def plan(
     rng = rng if rng is not None else np.random.default_rng(0)
     model = CostModel.from_problem(problem)
 
-    candidates = candidate_sequences(problem, rng, n_candidates, warm_start)
+    candidates = candidate_sequences(problem, rng, n_candidates, warm_start, structured)
+    if len(candidates) == 0:
+        raise ValueError("no initial-guess candidate: n_candidates = 0 needs the structured search or a warm start")
     costs = evaluate_batch(model, candidates).sum(axis=1)
     best: tuple[float, NDArray[np.float64], bool, str] | None = None
     n_iterations = 0
@@ -237,7 +242,11 @@ def distinct_starts(
 
 
 def candidate_sequences(
-    problem: PlanningProblem, rng: np.random.Generator, n_random: int, warm_start: ArrayLike | None = None
+    problem: PlanningProblem,
+    rng: np.random.Generator,
+    n_random: int,
+    warm_start: ArrayLike | None = None,
+    structured: bool = True,
 ) -> NDArray[np.float64]:
     """Candidate turn-rate sequences ``(B, N)`` of the random search, all within the bounds.
 
@@ -246,10 +255,10 @@ def candidate_sequences(
     +-omega_max/4 for the first m = 0..N stages, then head for the goal, or fly straight
     without one), the warm start and 8 perturbations of it.  Then ``n_random`` random ones:
     half piecewise-constant (1-3 segments of uniform turn rates), half smooth (clipped random
-    walks).
+    walks).  Without ``structured`` the lattice and "swerve then pursue" are left out.
     """
     n, omega = problem.n_stages, problem.omega_max
-    fixed = [turn_rate_lattice(n, omega), swerve_then_pursue(problem)]
+    fixed = [turn_rate_lattice(n, omega), swerve_then_pursue(problem)] if structured else [np.zeros((0, n))]
     if warm_start is not None:
         warm = np.asarray(warm_start, dtype=float).ravel()
         if warm.size == 0 or not np.all(np.isfinite(warm)):

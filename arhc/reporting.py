@@ -288,6 +288,19 @@ def environment_section(config: Mapping[str, Any], benchmarks: Iterable[str | Pa
     return "\n".join(out)
 
 
+def readings_section(verdicts: pd.DataFrame, claims: pd.DataFrame, config: Mapping[str, Any]) -> str:
+    """The verdicts once more, under every reading of what the paper leaves unstated (readings.md)."""
+    from arhc import readings as readings_module
+
+    found = readings_module.readings_of(config["readings"])
+    return (
+        "## Readings of what the paper leaves unstated\n\n"
+        f"{len(found)} alternatives of {len(config['readings']['quantities'])} unstated quantities, each on its own seeds "
+        "paired with the main grid: every claim's verdict under each, and the deviating cells, in "
+        "[readings.md](readings.md).\n\n" + readings_module.judged_once_more_markdown(claims, verdicts, found) + "\n"
+    )
+
+
 def write_index(
     out: str | Path,
     *,
@@ -300,8 +313,9 @@ def write_index(
     reruns: str | Path,
     config: Mapping[str, Any],
     benchmarks: Iterable[str | Path],
+    readings: str | Path | None = None,
 ) -> None:
-    """Write the report's ``index.md`` (atomically)."""
+    """Write the report's ``index.md`` (atomically); ``readings`` is the readings' verdicts CSV."""
     out = Path(out)
     generated = dt.datetime.now(dt.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     parts = [
@@ -311,6 +325,7 @@ def write_index(
         "(`snakemake --profile workflow/profiles/default`); every number below is computed from "
         "the simulation results in `results/`.\n",
         claims_section(pd.read_csv(claims)),
+        *([readings_section(pd.read_csv(readings), pd.read_csv(claims), config)] if readings is not None else []),
         tolerance_section(pd.read_csv(cells), pd.read_csv(reruns)),
         tables_section(tables),
         figures_section(figures, out.parent),

@@ -65,7 +65,10 @@ class LoopConfig:
     backend: str = "slsqp"
     camera: Camera = field(default_factory=Camera)
     imu: Imu = field(default_factory=Imu)
-    range_prior: tuple[float, float] | None = None  # None: the SLAM's detection-geometry prior
+    range_prior: tuple[float, float] | None = None  # None: the SLAM's default (first epoch, edge of view)
+    detection_geometry: bool = True  # first-sight range prior from the detection geometry, else range_prior
+    n_candidates: int = 128  # random sequences of the planner's initial-guess search
+    structured_search: bool = True  # the planner's lattice and swerve-then-pursue candidates besides the random ones
     min_bearing_range: float = 1.0
     cost_weights: tuple[float, float] = (0.5, 0.0037)  # (W_u0, W_nav0) of the final trajectory cost
     info_weight: float = 2e-5  # W_info0 of the flown information cost
@@ -101,7 +104,7 @@ class ClosedLoop:
         x0 = np.array([*config.start_pose, config.speed, 0.0, 0.0, 0.0, 0.0])
         # start pose known to 0.1 m / 0.01 rad, speed to 0.1 m/s (assumed); biases from the IMU spec
         p0 = vehicle_prior_covariance(config.imu, position_sigma=0.1, heading_sigma=0.01, velocity_sigma=0.1)
-        self.slam = BearingSlam(x0, p0, config.imu, config.camera, config.range_prior)
+        self.slam = BearingSlam(x0, p0, config.imu, config.camera, config.range_prior, config.detection_geometry)
         if truth.prior_means is not None:
             self.slam.add_landmark_priors(np.arange(len(truth.prior_means)), truth.prior_means, truth.prior_covs)
         self.rate = horizon.UncertaintyRate()
@@ -149,7 +152,8 @@ class ClosedLoop:
     def _replan(self, leg: Leg, schedule: ReplanSchedule, triggered: bool, previous: PlanResult | None) -> PlanResult:
         stages = schedule.horizon(max(self.slam.speed, 1e-3), self.rate.rate, triggered)
         warm = schedule.warm_start(None if previous is None else previous.turn_rates, stages)
-        result = plan(self._problem(leg, stages), backend=self.cfg.backend, warm_start=warm, rng=self.rng_planner)
+        result = plan(self._problem(leg, stages), backend=self.cfg.backend, warm_start=warm, rng=self.rng_planner,
+                      n_candidates=self.cfg.n_candidates, structured=self.cfg.structured_search)
         schedule.replanned(self.t, stages, triggered, result.cpu_s, int(result.fallback), result.n_evaluations,
                             result.n_optimiser_evaluations)
         if self.record:

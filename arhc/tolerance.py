@@ -52,9 +52,13 @@ TIMING_BAND_FACTOR = 1.5
 
 @dataclass(frozen=True)
 class Tolerance:
+    """How one cell is judged; a ``deviates`` cell keeps the ``principle`` it fails (``kind``,
+    ``tol``), so a reading of the paper (``arhc.readings``) can be judged by it."""
+
     kind: str
     tol: float
     reason: str
+    principle: Tolerance | None = None
 
     def within(self, cell: Mapping[str, Any], band: tuple[float, float] | None = None) -> bool:
         """Whether the regenerated ``cell`` (``value``, ``paper``, ``std``, ``n``, ``p025``, ``p975``) passes.
@@ -71,7 +75,10 @@ class Tolerance:
         if self.kind == "exact":
             return abs(ours - paper) <= EXACT_RTOL * max(abs(paper), 1.0)
         if self.kind == "mc_error":
-            return abs(ours - paper) <= self.tol * math.sqrt(2.0) * _number(cell.get("std")) / math.sqrt(_number(cell.get("n")))
+            # the paper's mean is over `n_paper` runs (default: as many as ours, the full grid)
+            n = _number(cell.get("n"))
+            n_paper = _number(cell.get("n_paper"), n)
+            return abs(ours - paper) <= self.tol * _number(cell.get("std")) * math.sqrt(1.0 / n + 1.0 / n_paper)
         if self.kind == "single_run":
             return _number(cell.get("p025")) <= paper <= _number(cell.get("p975"))
         if self.kind == "relative":
@@ -131,6 +138,12 @@ def _entry_tolerances(table: str, column: str, entry: Mapping[str, Any], known: 
         rows = {str(row): 0.0 for row in cells}
     else:
         raise ValueError(f"{where}: `cells` must list the rows it applies to")
+    principle = None
+    if kind == "deviates":
+        failed = entry.get("principle")
+        if not isinstance(failed, Mapping) or failed.get("kind") not in set(KINDS) - set(BANDED):
+            raise ValueError(f"{where}: a deviating cell names the principle it fails, e.g. principle: {{kind: mc_error, tol: 3}}")
+        principle = Tolerance(str(failed["kind"]), float(failed.get("tol", 0.0)), "the principle this cell fails")
     out = {}
     for row, tol in rows.items():
         name = cell_name(table, row, column)
@@ -138,7 +151,7 @@ def _entry_tolerances(table: str, column: str, entry: Mapping[str, Any], known: 
             raise ValueError(f"{where}: the paper has no cell {name}")
         if tol < 0 or (kind == "factor" and tol < 1):
             raise ValueError(f"{where}: tolerance {tol} of {name} is impossible for kind {kind!r}")
-        out[name] = Tolerance(kind, tol, str(entry["reason"]).strip())
+        out[name] = Tolerance(kind, tol, str(entry["reason"]).strip(), principle)
     return out
 
 

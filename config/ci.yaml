@@ -17,6 +17,11 @@ seeds:
 
 batch_size: 1      # 2 seeds cannot fill a block of 10
 
+readings:          # every reading on one seed (its quantity's own seed counts replaced too)
+  seeds: {first: 0, count: 1}
+  quantities:
+    first-sight-range-prior: {seeds: {first: 0, count: 1}}
+
 traces:            # one traced run per figure
   exploration: {seeds: [0]}
   intercept:   {seeds: [0]}

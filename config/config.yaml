@@ -49,6 +49,79 @@ scenarios:
     settings: [Adapt]
     params: {}
 
+# Readings: values the paper does not state, swept so that the report can say which verdicts
+# are robust and which depend on our choice (report/readings.md; config/README.md#readings).
+# Each quantity names the value the main grid uses (`default`, the reading chosen by the paper's
+# text and the filter's consistency, never by the numbers it prints), why the alternatives span
+# what the paper allows (`why`), the scenarios it affects, and its alternatives: parameter
+# overrides on top of `scenarios.<scenario>.params`, checked like them.  An alternative name is a
+# `reading` wildcard: results/readings/{reading}/{scenario}/{setting}/seed{NNNN}.json.  Every
+# alternative runs on `seeds` (or its quantity's own), paired by seed with the same seeds of the
+# main grid, which stays as it is.
+readings:
+  seeds: {first: 0, count: 20}
+  quantities:
+    first-sight-range-prior:
+      default: "from the detection geometry (arhc/slam.py): a tree first seen lies in the band just inside the 50 m range"
+      why: >-
+        The paper does not say how a landmark is initialised from its first bearing.  A Gaussian
+        range prior is the usual alternative; centred 1.5 sigma inside the 50 m range it keeps
+        93 % of its mass within sensing range.  sigma 3 m is about as tight as the detection
+        geometry, 10 m is wider than a tree can plausibly be.
+      scenarios: [nav-fixed, nav-mahalanobis, nav-info]
+      seeds: {first: 0, count: 10}   # wide priors end legs at the 120 s limit: the costliest reading
+      alternatives:
+        range-gauss3:  {first_sight_prior: gaussian, first_sight_range_m: 45.5, first_sight_sigma_m: 3.0}
+        range-gauss5:  {first_sight_prior: gaussian, first_sight_range_m: 42.5, first_sight_sigma_m: 5.0}
+        range-gauss10: {first_sight_prior: gaussian, first_sight_range_m: 35.0, first_sight_sigma_m: 10.0}
+    gradients:
+      default: "analytic gradients and constraint Jacobians (backend slsqp)"
+      why: >-
+        The paper optimises with Matlab's fmincon, whose default gradients are forward finite
+        differences: N extra cost evaluations per gradient, so its compute grows with the stages.
+      scenarios: [nav-fixed]
+      alternatives:
+        gradients-fd: {backend: slsqp-fd}
+    initial-guess-search:
+      default: "128 random sequences beside a 5^4 lattice of manoeuvres and the swerve-then-pursue family"
+      why: >-
+        The paper starts fmincon "from an initial condition determined by random search" (ref. 10)
+        without its size or form; our structured candidates are an addition.  A plain random
+        search of 128 sequences (and the warm start) is the paper's text taken literally; it
+        also changes how many evaluations a re-plan costs.
+      scenarios: [nav-fixed]
+      alternatives:
+        search-random: {initial_search: random}
+    forest-geometry:
+      default: "trunk radius 0.5 m, trees at least 8 m apart (2 r_safe)"
+      why: >-
+        The paper gives 100 trees in the forest but neither trunk size nor spacing.  A 1 m trunk
+        makes a collision easier; 6 m spacing lets safety discs merge into walls (dead ends).
+      scenarios: [nav-mahalanobis]
+      alternatives:
+        trunk-1m:   {trunk_radius_m: 1.0}
+        spacing-6m: {min_tree_spacing_m: 6.0}
+    intercept-target-prior:
+      default: "estimate offset ~ N(0, 40 I) m^2 with P0 = 40 I (the exploration prior of Sec. V.B)"
+      why: >-
+        Sec. V.C gives the target's position but not its prior; 100 and 200 m^2 are wider
+        initial guesses, an estimate at the truth removes the offset and keeps P0.
+      scenarios: [intercept]
+      alternatives:
+        target-prior-100: {target_prior_sigma2_m2: 100.0}
+        target-prior-200: {target_prior_sigma2_m2: 200.0}
+        target-at-truth:  {target_prior_offset: none}
+    standoff-aircraft:
+      default: "aircraft at 20 m/s, standoff radius 40 m"
+      why: >-
+        Sec. V.D gives the target's speed (15 m/s) but not the aircraft's nor the standoff radius.
+        16 m/s is barely faster than the target, 30 m/s twice as fast; 80 m doubles the radius.
+      scenarios: [standoff]
+      alternatives:
+        standoff-speed-16:  {speed: 16.0}
+        standoff-speed-30:  {speed: 30.0}
+        standoff-radius-80: {standoff_radius: 80.0}
+
 # Runs re-simulated with a trace (.npz) for the snapshot and time-series figures and the
 # trace-based claims.  Only these runs write traces (a trace of a 100 s run is ~1 MB).
 traces:
@@ -61,6 +134,7 @@ traces:
 # of the run's duration (the paper does not give its snapshot times).
 figures:
   dpi: 150
+  reading_beside: range-gauss5   # Figs. 6-8: this reading's settings beside the default (issue: sigma_r = 5 m)
   fig05: {setting: Adapt1, seed: 0, snapshots: [0.12, 0.25, 0.4, 0.55, 0.75, 1.0]}
   fig09: {setting: Adapt1, seed: 0, snapshots: [0.1, 0.35, 0.65, 1.0]}
   fig10: {setting: Adapt1, seed: 0}

@@ -14,7 +14,8 @@
 #   single_run    paper's value within our per-seed 2.5-97.5 % range  (the paper shows one run)
 #   factor        max(ours / paper, paper / ours) <= tol
 #   not_compared  not comparable with the paper; bounded by its regression band
-#   deviates      fails the principle of its column; bounded by its regression band
+#   deviates      fails the principle of its column (`principle`: the kind and tol it fails);
+#                 bounded by its regression band
 #
 # Keys are table -> column -> {kind, cells (the rows: a list, or row -> tol), reason}, or a list
 # of such entries for different rows.  Every cell with a paper value must appear here.
@@ -46,6 +47,7 @@ table2:
   w3: *horizon_weights
   cost_there:
     kind: deviates
+    principle: {kind: mc_error, tol: 3}
     cells: [Short, Long, Adapt0, Adapt1, Adapt2, Adapt3]
     reason: >-
       Fails the mc_error principle: our outbound mean is below the paper's by many standard
@@ -58,6 +60,7 @@ table2:
       cells: {Adapt0: 3, Adapt1: 3}
       reason: *mc_error_reason
     - kind: deviates
+      principle: {kind: mc_error, tol: 3}
       cells: [Short, Long, Adapt2, Adapt3]
       reason: >-
         Fails the mc_error principle: our return mean is below the paper's.  The return cost
@@ -78,6 +81,7 @@ table2:
         language but not the optimiser; a factor of 2 separates "the same compute regime" from
         a different one.
     - kind: deviates
+      principle: {kind: factor, tol: 2.0}
       cells: [Long, Adapt0, Adapt1, Adapt2]
       reason: &compute_deviation >-
         Fails the factor-2 principle.  With analytic gradients one re-plan costs little more at
@@ -87,6 +91,7 @@ table2:
         ratios (a machine-independent count of work is the planned fix).
   comp_back_ratio:
     kind: deviates
+    principle: {kind: factor, tol: 2.0}
     cells: [Long, Adapt0, Adapt1, Adapt2, Adapt3]
     reason: *compute_deviation
   # The same ratio counted in work instead of seconds (arhc.aggregate.COMPUTE_MEASURES): cost
@@ -113,6 +118,7 @@ table3:
 table4:
   with_info_there: &mahalanobis_there
     kind: deviates
+    principle: {kind: mc_error, tol: 3}
     cells: [Short, Long, Adapt0, Adapt1, Adapt2, Adapt3]
     reason: >-
       Fails the mc_error principle: with Mahalanobis obstacles our outbound cost stays close to
@@ -127,6 +133,7 @@ table4:
       reason: *mc_error_reason
     - &mahalanobis_back_deviation
       kind: deviates
+      principle: {kind: mc_error, tol: 3}
       cells: [Short, Long, Adapt3]
       reason: >-
         Fails the mc_error principle: our return cost with Mahalanobis obstacles is below the
@@ -163,6 +170,7 @@ table6:
         The paper reports one run per case: its value is reproduced when it is a plausible single
         run of ours, i.e. inside our per-seed 2.5-97.5 % range.
     - kind: deviates
+      principle: {kind: single_run}
       cells: [Case3]
       reason: >-
         Fails the single_run principle: the paper's Case3 run passes farther from the target than
@@ -173,6 +181,7 @@ table6:
     - <<: *single_run
       cells: [Case1]
     - kind: deviates
+      principle: {kind: single_run}
       cells: [Case2, Case3, Case4]
       reason: >-
         Fails the single_run principle: the paper's final covariance is larger than any run of

@@ -81,6 +81,12 @@ def snakemake(*args: str, configfile: Path | None = None) -> subprocess.Complete
         ({"scenarios": {"standoff": {"params": {"dt": 0}}}}, "config scenarios.standoff.params: parameter 'dt'"),
         ({"scenarios": {"nav-fixed": {"params": {"leg_time_limit_s": float("inf")}}}}, "parameter 'leg_time_limit_s'"),
         ({"scenarios": {"nav-fixed": {"params": {"safety": "bogus"}}}}, "parameter 'safety'"),
+        ({"readings": {"quantities": {"gradients": {"alternatives": {"gradients-fd": {"backend": "newton"}}}}}},
+         "config readings.quantities.gradients.alternatives.gradients-fd: parameter 'backend'"),
+        ({"readings": {"quantities": {"gradients": {"alternatives": {"gradients-fd": {"gradientz": 1}}}}}},
+         "gradients-fd: unknown parameter 'gradientz'"),
+        ({"readings": {"seeds": {"first": 0, "count": 15}}}, "must be multiples of batch_size (10)"),
+        ({"figures": {"reading_beside": "range-gauss4"}}, "config figures.reading_beside: 'range-gauss4' is not a reading"),
     ],
 )
 def test_bad_config_stops_before_any_job(tmp_path: Path, overlay: dict, named: str) -> None:
@@ -157,3 +163,19 @@ def test_a_figure_is_a_target_of_its_own() -> None:
     block = re.search(r"rule cost_compute_figure:.*?input: ([^\n]+)", run.stdout, re.S).group(1)
     assert "report/data/nav-fixed/legs.csv" in block and "results/runs" not in block
     assert "arhc/figures/cost_compute.py" in block
+
+
+@pytest.mark.slow
+def test_every_reading_has_jobs_and_one_reading_seed_reruns_alone() -> None:
+    """`snakemake -n` plans every reading of the config; naming one reading's seed plans its block only."""
+    config = full_config()
+    run = snakemake("--dry-run", "--forceall", "readings")
+    assert run.returncode == 0, run.stderr
+    planned = set(re.findall(r"results/readings/([a-z0-9-]+)/", run.stdout))
+    alternatives = {name for spec in config["readings"]["quantities"].values() for name in spec["alternatives"]}
+    assert planned == alternatives
+    one = snakemake("--dry-run", "--forceall", "results/readings/range-gauss5/nav-info/Adapt2/seed0003.json")
+    assert one.returncode == 0, one.stderr
+    assert job_counts(one.stdout) == {"simulate_reading": 1}
+    outputs = re.search(r"rule simulate_reading:.*?output: ([^\n]+)", one.stdout, re.S).group(1).split(", ")
+    assert outputs == [f"results/readings/range-gauss5/nav-info/Adapt2/seed000{k}.json" for k in range(10)]

@@ -176,3 +176,12 @@ def test_finite_differences_cost_about_one_evaluation_per_stage_more_per_iterati
     per_iteration = differenced.n_optimiser_evaluations / differenced.n_iterations
     assert analytic.n_optimiser_evaluations / analytic.n_iterations < 3
     assert problem.n_stages <= per_iteration <= 2 * problem.n_stages + 3
+
+
+def test_plain_random_search_leaves_out_the_structured_candidates() -> None:
+    problem = open_field()
+    plain = candidate_sequences(problem, np.random.default_rng(9), 64, warm_start=np.full(10, 0.1), structured=False)
+    assert plain.shape == (64 + 1 + 8, problem.n_stages)  # random, the warm start and its 8 perturbations
+    with pytest.raises(ValueError, match="no initial-guess candidate"):
+        plan(problem, n_candidates=0, structured=False)
+    assert plan(problem, n_candidates=16, structured=False, rng=np.random.default_rng(2)).n_evaluations > 16

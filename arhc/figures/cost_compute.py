@@ -56,8 +56,8 @@ def legend_handles(frame: pd.DataFrame) -> list[Line2D]:
     ]
 
 
-def render(legs: str | Path, title: str) -> Figure:
-    """Cost vs compute per setting and leg of one scenario.
+def render(legs: str | Path, title: str, reading_legs: str | Path | list | None = None, reading: str | None = None) -> Figure:
+    """Cost vs compute per setting and leg of one scenario, and optionally under a reading.
 
     Parameters
     ----------
@@ -65,25 +65,43 @@ def render(legs: str | Path, title: str) -> Figure:
         Legs frame of the scenario (``report/data/<scenario>/legs.csv``).
     title : str
         Its title; the figure's title is ``"<title>: mean with 95 % CI (filled), median (open)"``.
+    reading_legs : str, Path or a list of at most one, optional
+        Legs frame of the same scenario under a reading of the paper
+        (``report/data/readings/<reading>/<scenario>/legs.csv``): drawn as a second row of panels.
+    reading : str, optional
+        The reading's name (row label).
 
     Returns
     -------
     Figure
-        One panel per leg present, outbound then return; the legend below the panels.
+        One panel per leg present, outbound then return, per row (default, then the reading);
+        the legend below the panels.
     """
-    frame = pd.read_csv(legs)
+    if isinstance(reading_legs, (list, tuple)):
+        if len(reading_legs) > 1:
+            raise ValueError(f"at most one reading's legs, got {len(reading_legs)}")
+        reading_legs = reading_legs[0] if reading_legs else None
+    rows = [("default reading", pd.read_csv(legs))]
+    if reading_legs is not None:
+        rows.append((f"reading {reading or Path(reading_legs).parent.parent.name}", pd.read_csv(reading_legs)))
+    frame = rows[0][1]
     legs_present = [leg for leg in LEG_TITLES if leg in set(frame["leg"])]
     if not legs_present:
         raise ValueError(f"{legs}: no 'there'/'back' legs to plot")
-    size = (5.2 * len(legs_present), 4.6)
-    fig, axes = plt.subplots(1, len(legs_present), figsize=size, squeeze=False, constrained_layout=True)
-    for ax, leg in zip(axes.flat, legs_present):
-        for setting, group in frame[frame["leg"] == leg].groupby("setting", sort=False):
-            draw_setting(ax, setting, group)
-        ax.set_title(LEG_TITLES[leg])
-        ax.set_xlabel("total planner compute per leg [CPU s]")
-        ax.set_ylabel("final trajectory cost (dimensionless)")
-        ax.grid(alpha=0.3)
-    fig.legend(handles=legend_handles(frame), loc="outside lower center", ncol=4, fontsize=8, frameon=False)
+    size = (5.2 * len(legs_present), 4.2 * len(rows) + 0.6)
+    fig, axes = plt.subplots(len(rows), len(legs_present), figsize=size, squeeze=False, constrained_layout=True)
+    for (label, data), row_axes in zip(rows, axes):
+        for ax, leg in zip(row_axes, legs_present):
+            for setting, group in data[data["leg"] == leg].groupby("setting", sort=False):
+                draw_setting(ax, setting, group)
+            ax.set_title(f"{LEG_TITLES[leg]}, {label}" if len(rows) > 1 else LEG_TITLES[leg])
+            ax.set_xlabel("total planner compute per leg [CPU s]")
+            ax.set_ylabel("final trajectory cost (dimensionless)")
+            ax.grid(alpha=0.3)
+    handles = legend_handles(frame)
+    if len(rows) > 1:
+        seeds = rows[1][1]["seed"].nunique()
+        handles.append(Line2D([], [], linestyle="none", label=f"lower row: {rows[1][0]}, n = {seeds} paired seeds"))
+    fig.legend(handles=handles, loc="outside lower center", ncol=4, fontsize=8, frameon=False)
     fig.suptitle(f"{title}: mean with 95 % CI (filled), median (open)", fontsize=10)
     return fig

@@ -203,13 +203,21 @@ def benchmark_files():
     files += [f"results/benchmarks/tables/{table}.tsv" for table in TABLES]
     files += [f"results/benchmarks/tables/summary-{scenario}.tsv" for scenario in SCENARIOS]
     files += [f"results/benchmarks/figures/{figure}.tsv" for figure in FIGURES]
+    files += [
+        f"results/benchmarks/readings/{reading}/{scenario}/{setting}/block{block}.tsv"
+        for reading in READINGS
+        for scenario in READINGS[reading].scenarios
+        for setting in settings_of(scenario)
+        for block in reading_blocks(reading)
+    ]
+    files += [f"results/benchmarks/readings/{reading}/claims.tsv" for reading in READINGS]
     return files + ["results/benchmarks/compare.tsv", "results/benchmarks/claims.tsv"]
 
 
 # Code inputs: a job re-runs when the `arhc` code behind its output changes (Snakemake's own
 # `code` trigger only sees the rule's script).  Simulations depend on every module but the
 # pipeline-side ones, so editing a figure, table or claim never re-simulates.
-PIPELINE_MODULES = {"aggregate.py", "bounds.py", "claims.py", "tolerance.py", "reporting.py", "bot.py", "manifest.py"}
+PIPELINE_MODULES = {"aggregate.py", "bounds.py", "claims.py", "tolerance.py", "reporting.py", "bot.py", "manifest.py", "readings.py"}
 SIMULATION_CODE = sorted(str(path) for path in Path(repo("arhc")).glob("*.py") if path.name not in PIPELINE_MODULES)
 
 
@@ -231,4 +239,90 @@ ALL_PRODUCTS = [
     "results/claims.csv",
     "results/compare/cells.csv",
     "results/compare/reruns.csv",
+]
+
+
+# -- readings (config `readings`, arhc/readings.py) -------------------------------------------
+from arhc import readings as readings_module
+
+READINGS = readings_module.readings_of(config["readings"])
+#: Scenarios whose claims read traces: their reading runs write a trace for every seed.
+TRACED_READING_SCENARIOS = ("intercept", "standoff")
+READING_RUN = "results/readings/{reading}/{scenario}/{setting}/seed{seed}.json"
+READING_TRACE = "results/readings/{reading}/{scenario}/{setting}/seed{seed}.npz"
+
+
+def reading_overrides(wildcards):
+    """Parameter overrides of one (reading, scenario): the scenario's, then the reading's."""
+    scenario_params = config["scenarios"][wildcards.scenario]["params"]
+    return readings_module.reading_params(scenario_params, READINGS[wildcards.reading])
+
+
+def reading_runs(reading, scenario, pattern=READING_RUN):
+    """Result JSON (or, with `pattern`, trace) of every (setting, seed) of one reading's scenario."""
+    seeds = READINGS[reading].seeds
+    return [
+        pattern.format(reading=reading, scenario=scenario, setting=setting, seed=seed_name(seed))
+        for setting in settings_of(scenario)
+        for seed in seeds
+    ]
+
+
+def reading_blocks(reading):
+    return sorted({seed_name(seed)[:BLOCK_DIGITS] for seed in READINGS[reading].seeds})
+
+
+def reading_aggregates(reading, name="legs.csv"):
+    return [f"report/data/readings/{reading}/{scenario}/{name}" for scenario in READINGS[reading].scenarios]
+
+
+def reading_traces(reading, pattern=READING_TRACE):
+    return [
+        path
+        for scenario in READINGS[reading].scenarios
+        if scenario in TRACED_READING_SCENARIOS
+        for path in reading_runs(reading, scenario, pattern)
+    ]
+
+
+def _check_readings():
+    """Readings of configured scenarios, seed blocks as the main grid's, overrides valid."""
+    from arhc.missions import resolve_params
+
+    batch = config["batch_size"]
+    for name, reading in READINGS.items():
+        where = f"config readings.quantities.{reading.quantity}"
+        seeds = reading.seeds
+        if seeds[0] % batch or len(seeds) % batch:
+            raise ValueError(f"{where}.seeds: first and count must be multiples of batch_size ({batch})")
+        for scenario in reading.scenarios:
+            if scenario not in SCENARIOS:
+                raise ValueError(f"{where}.scenarios: {scenario!r} is not in `scenarios`")
+            if not set(seeds) <= set(scenario_seeds(scenario)):
+                raise ValueError(f"{where}.seeds: the reading's seeds must be seeds of the main grid of {scenario!r} (paired)")
+            try:
+                resolve_params(scenario, readings_module.reading_params(config["scenarios"][scenario]["params"], reading))
+            except ValueError as error:
+                raise ValueError(f"{where}.alternatives.{name}: {error}") from None
+    beside = config["figures"].get("reading_beside")
+    if beside is not None and beside not in READINGS:
+        raise ValueError(f"config figures.reading_beside: {beside!r} is not a reading; choose one of {sorted(READINGS)}")
+
+
+_check_readings()
+
+
+def reading_beside(scenario):
+    """Legs of the reading Figs. 6-8 draw beside the default (`figures.reading_beside`), if it affects `scenario`."""
+    name = config["figures"].get("reading_beside")
+    if name is None or scenario not in READINGS[name].scenarios:
+        return []
+    return [f"report/data/readings/{name}/{scenario}/legs.csv"]
+
+#: Every file the readings add (inputs of `all`).
+READING_PRODUCTS = [
+    *[path for reading in READINGS for scenario in READINGS[reading].scenarios for path in reading_runs(reading, scenario)],
+    *[path for reading in READINGS for path in reading_traces(reading)],
+    *[path for reading in READINGS for name in ("legs.csv", "params.json") for path in reading_aggregates(reading, name)],
+    "report/readings.md",
 ]

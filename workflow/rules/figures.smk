@@ -27,6 +27,7 @@ rule cost_compute_figure:
     """Figures 6-8: final trajectory cost vs total compute per setting, outbound and return."""
     input:
         legs=lambda wildcards: f"report/data/{COST_COMPUTE_FIGURES[wildcards.figure].scenario}/legs.csv",
+        reading_legs=lambda wildcards: reading_beside(COST_COMPUTE_FIGURES[wildcards.figure].scenario),
         code=code("figures/cost_compute", "figures/common"),
     output:
         report("report/figures/{figure}.png", caption="../report/figure.rst", category="Figures"),
@@ -40,7 +41,10 @@ rule cost_compute_figure:
         CONDA_ENV
     params:
         module="cost_compute",
-        options=lambda wildcards: {"title": COST_COMPUTE_FIGURES[wildcards.figure].title},
+        options=lambda wildcards: {
+            "title": COST_COMPUTE_FIGURES[wildcards.figure].title,
+            "reading": config["figures"].get("reading_beside"),
+        },
         dpi=config["figures"]["dpi"],
         heading=lambda wildcards: COST_COMPUTE_FIGURES[wildcards.figure].heading,
         caption=lambda wildcards: COST_COMPUTE_FIGURES[wildcards.figure].caption,

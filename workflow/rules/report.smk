@@ -11,7 +11,8 @@ rule report_index:
         claims="results/claims.csv",
         cells="results/compare/cells.csv",
         reruns="results/compare/reruns.csv",
-        code=code("reporting", "manifest"),
+        readings="report/data/readings/verdicts.csv",
+        code=code("reporting", "manifest", "readings"),
     output:
         "report/index.md",
     log:

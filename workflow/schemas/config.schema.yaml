@@ -4,7 +4,7 @@ description: >-
   every key).  Unknown keys are errors so that a typo cannot silently fall back to a default.
 type: object
 additionalProperties: false
-required: [run_label, output_dir, seeds, batch_size, scenarios, traces, figures, bootstrap, claims, paper_values, tolerances, regression_bands, assumptions]
+required: [run_label, output_dir, seeds, batch_size, scenarios, readings, traces, figures, bootstrap, claims, paper_values, tolerances, regression_bands, assumptions]
 
 $defs:
   seeds:
@@ -97,6 +97,34 @@ properties:
           settings: {$ref: "#/$defs/standoff_settings"}
           params: {$ref: "#/$defs/params"}
           seeds: {$ref: "#/$defs/seeds"}
+  readings:
+    type: object
+    additionalProperties: false
+    required: [seeds, quantities]
+    properties:
+      seeds: {$ref: "#/$defs/seeds"}
+      quantities:
+        type: object
+        description: unstated quantity -> its default, why, the scenarios it affects and its alternatives
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [default, why, scenarios, alternatives]
+          properties:
+            default: {type: string, minLength: 1}
+            why: {type: string, minLength: 1}
+            scenarios:
+              type: array
+              minItems: 1
+              uniqueItems: true
+              items: {enum: [nav-fixed, nav-mahalanobis, nav-info, exploration, intercept, standoff]}
+            seeds: {$ref: "#/$defs/seeds"}
+            alternatives:
+              type: object
+              minProperties: 1
+              description: reading name (the `reading` wildcard) -> parameter overrides, checked by arhc
+              propertyNames: {pattern: "^[a-z][a-z0-9-]*$"}
+              additionalProperties: {type: object, minProperties: 1}
   traces:
     type: object
     additionalProperties: false
@@ -131,6 +159,7 @@ properties:
     required: [dpi, fig05, fig09, fig10, fig11, fig12, fig13]
     properties:
       dpi: {type: integer, minimum: 50, maximum: 600}
+      reading_beside: {type: string, description: "reading drawn beside the default in Figs. 6-8 (optional)"}
       fig05: {$ref: "#/$defs/trace_run"}
       fig09: {$ref: "#/$defs/trace_run"}
       fig10: {$ref: "#/$defs/trace_run"}

@@ -17,4 +17,5 @@ reporting.write_index(
     reruns=snakemake.input.reruns,
     config=snakemake.params.config,
     benchmarks=snakemake.params.benchmarks,
+    readings=snakemake.input.readings,
 )

@@ -1,0 +1,300 @@
+"""Readings of what the paper leaves unstated: alternatives run beside the default, verdicts compared.
+
+A *quantity* the paper does not state (the first-sight range prior, the optimiser's gradients,
+the intercept's target prior, the standoff aircraft...) has the value the main grid uses (its
+default reading) and alternatives, each a parameter override of the scenarios it affects
+(``readings`` in config/config.yaml).  An alternative runs on fewer seeds than the main grid,
+paired seed by seed with it, so its effect is judged on the same forests and noise:
+
+* every claim (:mod:`arhc.claims`) is evaluated twice on those seeds, on the main grid's data
+  (the default reading) and with the alternative's data in place of its scenarios' data;
+* every deviating cell of Tables 2, 4 and 6 (``deviates`` in config/tolerances.yaml) is judged
+  by the principle it fails, under the default and under the alternative.
+
+A claim is **robust** when no alternative changes its verdict; otherwise it **depends on** the
+quantities whose alternatives do.  Nothing here is tuned: the alternatives are fixed in the
+configuration with the reason for their range, and every number comes from runs.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, replace
+from typing import Any
+
+import pandas as pd
+
+from arhc import claims
+from arhc.aggregate import _BUILDERS, Bootstrap, _paper_table, format_number
+from arhc.manifest import TABLES
+from arhc.tolerance import Tolerance, cell_name
+
+#: Tables whose deviating cells are judged under each reading.
+JUDGED_TABLES = ("table2", "table4", "table6")
+DEFAULT = "default"
+#: The paper's means are over 100 runs (Sec. V.A, V.B): the Monte Carlo error of its mean.
+PAPER_RUNS = 100
+
+
+@dataclass(frozen=True)
+class Reading:
+    """One alternative of an unstated quantity: its overrides, the scenarios and seeds it runs."""
+
+    name: str
+    quantity: str
+    scenarios: tuple[str, ...]
+    params: Mapping[str, Any]
+    seeds: tuple[int, ...]
+
+
+def readings_of(section: Mapping[str, Any]) -> dict[str, Reading]:
+    """The alternatives of the config's ``readings`` section by name (names are unique)."""
+    out: dict[str, Reading] = {}
+    for quantity, spec in section["quantities"].items():
+        seeds = spec.get("seeds", section["seeds"])
+        for name, params in spec["alternatives"].items():
+            if name in out or name == DEFAULT:
+                raise ValueError(f"config readings.quantities.{quantity}.alternatives: the name {name!r} is used twice or reserved")
+            span = tuple(range(seeds["first"], seeds["first"] + seeds["count"]))
+            out[name] = Reading(name, quantity, tuple(spec["scenarios"]), dict(params), span)
+    return out
+
+
+def reading_params(scenario_params: Mapping[str, Any], reading: Reading) -> dict[str, Any]:
+    """Overrides of one scenario under ``reading``: the scenario's own, then the reading's."""
+    return {**scenario_params, **reading.params}
+
+
+# -- evidence under a reading ------------------------------------------------------------------
+def on_seeds(evidence: claims.Evidence, seeds: Iterable[int]) -> claims.Evidence:
+    """The same evidence restricted to ``seeds`` (legs and traced runs)."""
+    keep = set(seeds)
+    return replace(
+        evidence,
+        legs=evidence.legs[evidence.legs["seed"].isin(keep)].reset_index(drop=True),
+        traces=[run for run in evidence.traces if run.seed in keep],
+    )
+
+
+def substituted(default: claims.Evidence, reading: Reading, legs: pd.DataFrame, traces: list[claims.TracedRun]) -> claims.Evidence:
+    """``default`` (already on the reading's seeds) with the reading's data for its scenarios."""
+    kept = default.legs[~default.legs["scenario"].isin(reading.scenarios)]
+    return replace(
+        default,
+        legs=pd.concat([kept, legs[legs["seed"].isin(reading.seeds)]], ignore_index=True),
+        traces=[run for run in default.traces if run.scenario not in reading.scenarios] + traces,
+    )
+
+
+def compare_claims(default: claims.Evidence, reading: claims.Evidence, boot: Bootstrap, thresholds: Mapping[str, float]) -> pd.DataFrame:
+    """Claim verdicts on the same seeds under the default and under the reading (one row per claim)."""
+    rows = {}
+    for label, evidence in ((DEFAULT, default), ("reading", reading)):
+        frame = claims.evaluate(evidence, boot, **thresholds)
+        rows[label] = frame[frame["level"] == "claim"].set_index("claim")
+    out = rows[DEFAULT][["statement", "kind", "verdict", "evidence"]].rename(columns={"verdict": "default", "evidence": "default_evidence"})
+    out["reading"] = rows["reading"]["verdict"]
+    out["reading_evidence"] = rows["reading"]["evidence"]
+    return out.reset_index()
+
+
+def table_cells(
+    table: str, legs: Mapping[str, pd.DataFrame], params: Mapping[str, Mapping[str, Any]], paper: Mapping[str, Any], boot: Bootstrap
+) -> pd.DataFrame:
+    """Cells of ``table`` from per-scenario frames (``aggregate.build_table`` from data in memory)."""
+    scenarios = TABLES[table].scenarios
+    reference = _paper_table(paper, table)
+    return _BUILDERS[table](table, [legs[s] for s in scenarios], [params[s] for s in scenarios], reference, boot)
+
+
+def judge_cells(cells: pd.DataFrame, tolerances: Mapping[str, Tolerance]) -> pd.DataFrame:
+    """Each deviating cell judged by the principle it fails; the paper's mean is over 100 runs."""
+    rows = []
+    for cell in cells.to_dict("records"):
+        name = cell_name(cell["table"], cell["row"], cell["column"])
+        tol = tolerances.get(name)
+        if tol is None or tol.principle is None:
+            continue
+        within = tol.principle.within({**cell, "n_paper": PAPER_RUNS})
+        rows.append({"cell": name, "value": cell["value"], "ci_low": cell["ci_low"], "ci_high": cell["ci_high"],
+                     "n": cell["n"], "paper": cell["paper"], "principle": _principle(tol.principle), "within": within})
+    return pd.DataFrame(rows, columns=CELL_JUDGEMENT)
+
+
+CELL_JUDGEMENT = ["cell", "value", "ci_low", "ci_high", "n", "paper", "principle", "within"]
+
+
+def _principle(tol: Tolerance) -> str:
+    return {"mc_error": f"mc_error {tol.tol:g}", "factor": f"factor {tol.tol:g}", "single_run": "single_run"}.get(tol.kind, tol.kind)
+
+
+def evaluate_reading(
+    reading: Reading,
+    evidence: claims.Evidence,
+    params: Mapping[str, Mapping[str, Any]],
+    reading_legs: Mapping[str, pd.DataFrame],
+    reading_params: Mapping[str, Mapping[str, Any]],
+    reading_traces: list[claims.TracedRun],
+    tolerances: Mapping[str, Tolerance],
+    boot: Bootstrap,
+    thresholds: Mapping[str, float],
+) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Claims and deviating cells of one reading, paired with the default on the reading's seeds.
+
+    ``evidence`` and ``params`` are the main grid's (every scenario); ``reading_*`` the
+    reading's for its scenarios.  Returns ``(verdicts, cells)``: one row per claim (``default``
+    and ``reading`` verdicts), and one row per (deviating cell, ``default`` | reading name).
+    """
+    default = on_seeds(evidence, reading.seeds)
+    under = substituted(default, reading, pd.concat(reading_legs.values(), ignore_index=True), reading_traces)
+    verdicts = compare_claims(default, under, boot, thresholds)
+    verdicts.insert(1, "reading_name", reading.name)
+    frames = []
+    for table in JUDGED_TABLES:
+        needs = TABLES[table].scenarios
+        if not set(needs) & set(reading.scenarios) or not set(needs) <= set(params):
+            continue
+        for label, evidence_of in ((DEFAULT, default), (reading.name, under)):
+            legs = {s: evidence_of.legs[evidence_of.legs["scenario"] == s] for s in needs}
+            effective = {s: reading_params.get(s, params[s]) if label != DEFAULT else params[s] for s in needs}
+            judged = judge_cells(table_cells(table, legs, effective, evidence.paper, boot), tolerances)
+            frames.append(judged.assign(reading=label, paired_with=reading.name))
+    cells = pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(columns=[*CELL_JUDGEMENT, "reading", "paired_with"])
+    return verdicts, cells
+
+
+# -- robustness ------------------------------------------------------------------------------
+def robustness(verdicts: pd.DataFrame, readings: Mapping[str, Reading]) -> pd.DataFrame:
+    """Per claim: ``robust`` or ``depends on <quantities>`` from the paired verdicts of every reading.
+
+    ``verdicts`` has one row per (claim, reading) with ``default`` and ``reading`` verdicts on
+    the reading's seeds.  A reading changes a claim when its verdict differs from the default's
+    on the same seeds.  Identities are robust by construction.
+    """
+    rows = []
+    for claim, group in verdicts.groupby("claim", sort=False):
+        changed = group[group["default"] != group["reading"]]
+        quantities = sorted({readings[name].quantity for name in changed["reading_name"]})
+        under = sorted(set(group["reading"]) | set(group["default"]))
+        rows.append({"claim": claim, "robust": "robust" if not quantities else "depends on " + ", ".join(quantities),
+                     "verdicts": ", ".join(under)})
+    return pd.DataFrame(rows, columns=["claim", "robust", "verdicts"])
+
+
+def judged_once_more(full: pd.DataFrame, verdicts: pd.DataFrame) -> pd.DataFrame:
+    """Each result claim: holds under every reading, under some, or under none.
+
+    ``full`` is the main grid's claims (100 seeds); ``verdicts`` the paired (claim, reading)
+    rows.  "Every reading" means the full default and each alternative.
+    """
+    results = full[(full["level"] == "claim") & (full["kind"] == claims.RESULT)].set_index("claim")["verdict"]
+    rows = []
+    for claim, verdict in results.items():
+        under = [verdict, *verdicts.loc[verdicts["claim"] == claim, "reading"]]
+        holds = sum(v == claims.HOLDS for v in under)
+        category = "every" if holds == len(under) else "some" if holds else "none"
+        rows.append({"claim": claim, "holds_under": category, "holds": holds, "readings": len(under)})
+    return pd.DataFrame(rows, columns=["claim", "holds_under", "holds", "readings"])
+
+
+# -- report ----------------------------------------------------------------------------------
+def markdown(
+    section: Mapping[str, Any],
+    readings: Mapping[str, Reading],
+    verdicts: pd.DataFrame,
+    cells: pd.DataFrame,
+    full_claims: pd.DataFrame,
+) -> str:
+    """The report's Readings section: the quantities, claims under each reading, deviating cells."""
+    names = list(readings)
+    out = ["# Readings: what the paper leaves unstated", "",
+           "Each quantity below is not stated in the paper.  The main grid uses its default; every alternative "
+           "ran on the seeds shown, paired seed by seed with the main grid, and each verdict is computed on those "
+           "same seeds for both (paired bootstrap CIs, arhc/readings.py).  A claim is *robust* when no "
+           "alternative changes its verdict.", ""]
+    for quantity, spec in section["quantities"].items():
+        mine = [r for r in readings.values() if r.quantity == quantity]
+        out += [f"## {quantity}", "", f"- default: {spec['default']}", f"- why these alternatives: {' '.join(spec['why'].split())}",
+                f"- scenarios: {', '.join(spec['scenarios'])}; seeds {mine[0].seeds[0]}-{mine[0].seeds[-1]} ({len(mine[0].seeds)})", ""]
+        out += [f"  - `{r.name}`: " + ", ".join(f"{k} = {v}" for k, v in r.params.items()) for r in mine]
+        out.append("")
+
+    robust = robustness(verdicts, readings).set_index("claim")
+    once_more = judged_once_more(full_claims, verdicts).set_index("claim")
+    out += ["## Claims under every reading", "",
+            "Verdicts: **H** holds, **F** does not hold, **?** inconclusive, **-** not evaluated, **id** identity.  "
+            "`full` is the main grid (100 seeds); each reading column shows *default → reading* on that reading's seeds "
+            "(one symbol when both agree).", ""]
+    header = ["claim", "full", *names, "robust?"]
+    out += ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    full = full_claims[full_claims["level"] == "claim"].set_index("claim")
+    for claim in full.index:
+        cells_of = []
+        for name in names:
+            row = verdicts[(verdicts["claim"] == claim) & (verdicts["reading_name"] == name)]
+            if row.empty:
+                cells_of.append("")
+                continue
+            d, r = _short(row["default"].iloc[0]), _short(row["reading"].iloc[0])
+            cells_of.append(d if d == r else f"{d}→**{r}**")
+        out.append(f"| {claim} | {_short(full.loc[claim, 'verdict'])} | " + " | ".join(cells_of) + f" | {robust.loc[claim, 'robust']} |")
+    out.append("")
+
+    out += ["## The paper's claims judged once more", "", judged_once_more_markdown(full_claims, verdicts, readings), ""]
+
+    out += ["## Deviating cells of Tables 2, 4 and 6 under each reading", "",
+            "Each cell our full run does not reproduce, judged by the principle it fails (config/tolerances.yaml), "
+            "with the paper's mean counted as one of 100 runs.  `full` is the main grid; a reading's entry is "
+            "*reading value (default value on the same seeds)*; ✓ within the principle, ✗ not.  Only the readings "
+            "of a table's scenarios are shown.", ""]
+    if cells.empty:
+        out.append("No deviating cell in a table these readings affect.\n")
+        return "\n".join(out)
+    shown_readings = [n for n in names if n in set(cells["paired_with"])]
+    for table, table_cells_ in cells.groupby(cells["cell"].str.split(".").str[0], sort=False):
+        present = [n for n in shown_readings if n in set(table_cells_["paired_with"])]
+        header = ["cell", "paper", "principle", "full", *present, "within under"]
+        out += [f"### {TABLES[table].heading if table in TABLES else table}", "",
+                "| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+        for cell, group in table_cells_.groupby("cell", sort=False):
+            full = group[group["reading"] == "full"]
+            row = [cell.split(".", 1)[1], format_number(group["paper"].iloc[0]), group["principle"].iloc[0],
+                   _judged(full.iloc[0]) if len(full) else ""]
+            within = []
+            for name in present:
+                mine = group[(group["paired_with"] == name) & (group["reading"] == name)]
+                paired = group[(group["paired_with"] == name) & (group["reading"] == DEFAULT)]
+                if mine.empty:
+                    row.append("")
+                    continue
+                row.append(f"{_judged(mine.iloc[0])} ({_judged(paired.iloc[0]) if len(paired) else ''})")
+                if bool(mine["within"].iloc[0]):
+                    within.append(name)
+            out.append("| " + " | ".join(row + [", ".join(within) or "none"]) + " |")
+        out.append("")
+    return "\n".join(out)
+
+
+def judged_once_more_markdown(full_claims: pd.DataFrame, verdicts: pd.DataFrame, readings: Mapping[str, Reading]) -> str:
+    """How many result claims hold under every reading, some or none, and how many are robust."""
+    once_more = judged_once_more(full_claims, verdicts).set_index("claim")
+    robust = robustness(verdicts, readings).set_index("claim")["robust"]
+    results = once_more.index
+    counts = once_more["holds_under"].value_counts()
+    n_robust = int((robust.reindex(results) == "robust").sum())
+    out = [f"Of {len(results)} result claims, {counts.get('every', 0)} hold under every reading (the full grid and each "
+           f"alternative on its seeds), {counts.get('some', 0)} under some and {counts.get('none', 0)} under none; "
+           f"{n_robust} keep their verdict under every alternative (robust), {len(results) - n_robust} do not.", ""]
+    for category, title in (("every", "Hold under every reading"), ("some", "Hold under some readings"), ("none", "Hold under no reading")):
+        members = [c for c in results if once_more.loc[c, "holds_under"] == category]
+        if members:
+            out.append(f"- **{title}**: " + ", ".join(f"`{c}`" for c in members))
+    return "\n".join(out)
+
+
+def _judged(cell: Mapping[str, Any]) -> str:
+    return f"{format_number(cell['value'])} {'✓' if cell['within'] else '✗'}"
+
+
+def _short(verdict: str) -> str:
+    return {claims.HOLDS: "H", claims.FAILS: "F", claims.INCONCLUSIVE: "?", claims.NOT_EVALUATED: "-", claims.IDENTITY: "id"}.get(verdict, verdict)

@@ -1,0 +1,104 @@
+"""Readings of unstated quantities: configuration, pairing by seed, verdict comparison, cell judgement."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import pandas as pd
+import pytest
+import yaml
+
+from arhc import claims, readings
+from arhc.aggregate import Bootstrap
+from arhc.tolerance import Tolerance
+
+SECTION = {
+    "seeds": {"first": 0, "count": 4},
+    "quantities": {
+        "prior": {"default": "d", "why": "w", "scenarios": ["intercept"],
+                  "alternatives": {"wide": {"target_prior_sigma2_m2": 100.0}, "none": {"target_prior_offset": "none"}}},
+        "speed": {"default": "d", "why": "w", "scenarios": ["standoff"], "seeds": {"first": 0, "count": 2},
+                  "alternatives": {"fast": {"speed": 30.0}}},
+    },
+}
+
+
+def test_alternatives_are_named_readings_with_their_quantity_and_seeds() -> None:
+    found = readings.readings_of(SECTION)
+    assert list(found) == ["wide", "none", "fast"]
+    assert found["wide"].quantity == "prior" and found["wide"].seeds == (0, 1, 2, 3)
+    assert found["fast"].seeds == (0, 1)  # the quantity's own seeds
+    assert readings.reading_params({"duration_s": 13.0, "speed": 20.0}, found["fast"]) == {"duration_s": 13.0, "speed": 30.0}
+
+
+def test_a_reading_name_used_twice_is_an_error() -> None:
+    twice = {**SECTION, "quantities": {**SECTION["quantities"], "other": {**SECTION["quantities"]["speed"], "alternatives": {"wide": {}}}}}
+    with pytest.raises(ValueError, match="'wide' is used twice"):
+        readings.readings_of(twice)
+
+
+def legs(scenario: str, values: dict[int, float], metric: str = "cap_m") -> pd.DataFrame:
+    return pd.DataFrame([{"scenario": scenario, "setting": "Case1", "seed": s, "leg": "intercept", metric: v} for s, v in values.items()])
+
+
+def test_reading_data_replaces_its_scenarios_on_its_seeds_only() -> None:
+    default = claims.Evidence(legs=pd.concat([legs("intercept", {0: 1.0, 1: 2.0, 7: 3.0}), legs("standoff", {0: 5.0, 7: 6.0})]), paper={})
+    reading = readings.readings_of(SECTION)["wide"]
+    paired = readings.on_seeds(default, reading.seeds)
+    assert sorted(paired.legs["seed"]) == [0, 0, 1]
+    under = readings.substituted(paired, reading, legs("intercept", {0: 10.0, 1: 20.0, 9: 99.0}), [])
+    intercept = under.legs[under.legs["scenario"] == "intercept"].set_index("seed")["cap_m"]
+    assert intercept.to_dict() == {0: 10.0, 1: 20.0}  # seed 9 is not a seed of the reading
+    assert under.legs[under.legs["scenario"] == "standoff"]["cap_m"].tolist() == [5.0]  # untouched, same seeds
+
+
+def test_a_claim_is_robust_unless_an_alternative_changes_its_verdict() -> None:
+    found = readings.readings_of(SECTION)
+    verdicts = pd.DataFrame([
+        {"claim": "a", "reading_name": "wide", "default": claims.HOLDS, "reading": claims.HOLDS},
+        {"claim": "a", "reading_name": "fast", "default": claims.HOLDS, "reading": claims.HOLDS},
+        {"claim": "b", "reading_name": "wide", "default": claims.FAILS, "reading": claims.HOLDS},
+        {"claim": "b", "reading_name": "none", "default": claims.FAILS, "reading": claims.FAILS},
+        {"claim": "b", "reading_name": "fast", "default": claims.FAILS, "reading": claims.INCONCLUSIVE},
+    ])
+    robust = readings.robustness(verdicts, found).set_index("claim")["robust"]
+    assert robust["a"] == "robust"
+    assert robust["b"] == "depends on prior, speed"
+    full = pd.DataFrame([{"claim": c, "level": "claim", "kind": claims.RESULT, "verdict": v} for c, v in (("a", claims.HOLDS), ("b", claims.FAILS))])
+    once_more = readings.judged_once_more(full, verdicts).set_index("claim")["holds_under"]
+    assert once_more.to_dict() == {"a": "every", "b": "some"}
+
+
+def test_mc_error_counts_the_papers_hundred_runs() -> None:
+    """With n = n_paper the bound is k sqrt(2) s / sqrt(n); a 10-seed reading gets k s sqrt(1/10 + 1/100)."""
+    tol = Tolerance("mc_error", 3.0, "r")
+    cell = {"value": 100.0, "paper": 100.0 + 3.0 * math.sqrt(2.0) * 10.0 / 10.0 - 1e-9, "std": 10.0, "n": 100}
+    assert tol.within(cell) and not tol.within({**cell, "paper": cell["paper"] + 2e-9})
+    ten = {"value": 100.0, "std": 10.0, "n": 10, "n_paper": 100}
+    bound = 3.0 * 10.0 * math.sqrt(0.1 + 0.01)
+    assert tol.within({**ten, "paper": 100.0 + bound - 1e-9}) and not tol.within({**ten, "paper": 100.0 + bound + 1e-9})
+
+
+def test_deviating_cells_are_judged_by_the_principle_they_fail() -> None:
+    tolerances = {
+        "table6.Case1.cap_m": Tolerance("deviates", 0.0, "r", principle=Tolerance("single_run", 0.0, "p")),
+        "table6.Case2.cap_m": Tolerance("single_run", 0.0, "r"),  # not deviating: not judged here
+    }
+    cells = pd.DataFrame([
+        {"table": "table6", "row": "Case1", "column": "cap_m", "value": 1.0, "paper": 2.0, "p025": 0.5, "p975": 2.5, "n": 4, "ci_low": 0.8, "ci_high": 1.2},
+        {"table": "table6", "row": "Case2", "column": "cap_m", "value": 1.0, "paper": 9.0, "p025": 0.5, "p975": 2.5, "n": 4, "ci_low": 0.8, "ci_high": 1.2},
+    ])
+    judged = readings.judge_cells(cells, tolerances)
+    assert judged["cell"].tolist() == ["table6.Case1.cap_m"] and judged["within"].tolist() == [True]
+
+
+def test_verdicts_on_the_same_seeds_come_from_the_claims_code() -> None:
+    """compare_claims evaluates every claim on both evidences (no data: every result claim not evaluated)."""
+    paper = yaml.safe_load((Path(__file__).resolve().parents[1] / "config/paper_values.yaml").read_text())
+    empty = claims.Evidence(legs=pd.DataFrame(columns=["scenario", "setting", "seed", "leg"]), paper=paper)
+    thresholds = {"intercept_cap_m": 10.0, "peak_tolerance_s": 1.0, "peak_just_past_s": 5.0, "order_of_magnitude": 10.0,
+                  "in_view_majority": 0.5, "early_late_fraction": 0.25, "monotone_rel_tol": 1e-3, "min_samples": 5}
+    out = readings.compare_claims(empty, empty, Bootstrap(resamples=200), thresholds)
+    assert len(out) == len(claims.CLAIMS)
+    assert set(out.loc[out["kind"] == claims.RESULT, "reading"]) == {claims.NOT_EVALUATED}

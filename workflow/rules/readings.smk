@@ -1,0 +1,119 @@
+# Readings (config `readings`): alternatives of what the paper leaves unstated, run beside the
+# main grid on their own seeds (paired), their claims and deviating cells (report/readings.md).
+
+
+wildcard_constraints:
+    reading=one_of(READINGS),
+
+
+rule simulate_reading:
+    """One block of seeds of one (reading, scenario, setting): one result JSON per seed."""
+    input:
+        code=SIMULATION_CODE,
+    output:
+        runs=expand("results/readings/{{reading}}/{{scenario}}/{{setting}}/seed{{block}}{slot}.json", slot=SLOTS),
+    log:
+        "logs/readings/{reading}/{scenario}/{setting}/block{block}.log",
+    benchmark:
+        "results/benchmarks/readings/{reading}/{scenario}/{setting}/block{block}.tsv"
+    wildcard_constraints:
+        scenario=one_of(set(SCENARIOS) - set(TRACED_READING_SCENARIOS)),
+    conda:
+        CONDA_ENV
+    threads: 1
+    resources:
+        runtime=lambda wildcards: 5 * config["batch_size"] + 5,
+    params:
+        overrides=reading_overrides,
+        seeds=lambda wildcards: block_seeds(wildcards.block),
+    script:
+        "../scripts/simulate.py"
+
+
+use rule simulate_reading as simulate_reading_traced with:
+    output:
+        runs=expand("results/readings/{{reading}}/{{scenario}}/{{setting}}/seed{{block}}{slot}.json", slot=SLOTS),
+        traces=expand("results/readings/{{reading}}/{{scenario}}/{{setting}}/seed{{block}}{slot}.npz", slot=SLOTS),
+    wildcard_constraints:
+        scenario=one_of(TRACED_READING_SCENARIOS),
+
+
+rule aggregate_reading:
+    """Tidy per-leg frame of one reading's scenario (committed with the report, as the main grid's)."""
+    input:
+        runs=lambda wildcards: reading_runs(wildcards.reading, wildcards.scenario),
+        code=code("aggregate"),
+    output:
+        legs="report/data/readings/{reading}/{scenario}/legs.csv",
+        params="report/data/readings/{reading}/{scenario}/params.json",
+    log:
+        "logs/readings/{reading}/aggregate-{scenario}.log",
+    benchmark:
+        "results/benchmarks/readings/{reading}/aggregate-{scenario}.tsv"
+    conda:
+        CONDA_ENV
+    script:
+        "../scripts/aggregate.py"
+
+
+rule reading_claims:
+    """Claims and deviating cells under one reading and under the default, on the reading's seeds."""
+    input:
+        legs=aggregate_files(SCENARIOS),
+        params=[f"report/data/{scenario}/params.json" for scenario in SCENARIOS],
+        reading_legs=lambda wildcards: reading_aggregates(wildcards.reading),
+        reading_params=lambda wildcards: reading_aggregates(wildcards.reading, "params.json"),
+        reading_traces=lambda wildcards: reading_traces(wildcards.reading),
+        reading_trace_results=lambda wildcards: reading_traces(wildcards.reading, READING_RUN),
+        fig04="results/fig04.csv",
+        paper=repo(config["paper_values"]),
+        tolerances=repo(config["tolerances"]),
+        traces=[path for scenario in SCENARIOS for path in trace_files(scenario)],
+        trace_results=[path for scenario in SCENARIOS for path in trace_files(scenario, TRACE_RESULT)],
+        code=code("readings", "claims", "aggregate", "tolerance"),
+    output:
+        verdicts="results/readings/{reading}/verdicts.csv",
+        cells="results/readings/{reading}/cells.csv",
+    log:
+        "logs/readings/{reading}/claims.log",
+    benchmark:
+        "results/benchmarks/readings/{reading}/claims.tsv"
+    conda:
+        CONDA_ENV
+    params:
+        scenarios=SCENARIOS,
+        bootstrap=config["bootstrap"],
+        thresholds=config["claims"],
+    script:
+        "../scripts/reading_claims.py"
+
+
+rule readings_report:
+    """report/readings.md: every claim under every reading, robust or not; the deviating cells."""
+    input:
+        verdicts=expand("results/readings/{reading}/verdicts.csv", reading=READINGS),
+        cells=expand("results/readings/{reading}/cells.csv", reading=READINGS),
+        claims="results/claims.csv",
+        tables=expand("report/tables/{table}.csv", table=[t for t in readings_module.JUDGED_TABLES if t in TABLES]),
+        tolerances=repo(config["tolerances"]),
+        paper=repo(config["paper_values"]),
+        code=code("readings"),
+    output:
+        md="report/readings.md",
+        verdicts="report/data/readings/verdicts.csv",
+        cells="report/data/readings/cells.csv",
+    log:
+        "logs/readings/report.log",
+    conda:
+        CONDA_ENV
+    params:
+        section=config["readings"],
+        readings=list(READINGS),
+    script:
+        "../scripts/readings_report.py"
+
+
+rule readings:
+    """Target: every reading and its report section."""
+    input:
+        READING_PRODUCTS,

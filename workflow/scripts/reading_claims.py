@@ -1,0 +1,28 @@
+"""Claims and deviating table cells under one reading and under the default, on the reading's seeds."""
+
+import json
+import sys
+from pathlib import Path
+
+from arhc import aggregate, claims, readings, tolerance
+
+sys.stderr = sys.stdout = open(snakemake.log[0], "w")
+
+inp = snakemake.input
+reading = readings.readings_of(snakemake.config["readings"])[snakemake.wildcards.reading]
+evidence = claims.Evidence.load(legs=inp.legs, paper=inp.paper, fig04=inp.fig04, traces=zip(inp.traces, inp.trace_results, strict=True))
+reading_traces = claims.Evidence.load(legs=[], paper=inp.paper, traces=zip(inp.reading_traces, inp.reading_trace_results, strict=True)).traces
+verdicts, cells = readings.evaluate_reading(
+    reading,
+    evidence,
+    params={s: json.loads(Path(p).read_text()) for s, p in zip(snakemake.params.scenarios, inp.params, strict=True)},
+    reading_legs={s: aggregate.read_frame(p) for s, p in zip(reading.scenarios, inp.reading_legs, strict=True)},
+    reading_params={s: json.loads(Path(p).read_text()) for s, p in zip(reading.scenarios, inp.reading_params, strict=True)},
+    reading_traces=reading_traces,
+    tolerances=tolerance.load_tolerances(inp.tolerances, inp.paper),
+    boot=aggregate.Bootstrap(**snakemake.params.bootstrap),
+    thresholds=snakemake.params.thresholds,
+)
+aggregate.write_frame(verdicts, snakemake.output.verdicts)
+aggregate.write_frame(cells, snakemake.output.cells)
+print(f"{reading.name}: {int((verdicts['default'] != verdicts['reading']).sum())} of {len(verdicts)} claim verdicts changed")

@@ -1,0 +1,22 @@
+"""report/readings.md and its data: claims and deviating cells under every reading."""
+
+import sys
+
+import pandas as pd
+
+from arhc import aggregate, readings, tolerance
+from arhc.outputs import write_text
+
+sys.stderr = sys.stdout = open(snakemake.log[0], "w")
+
+inp = snakemake.input
+section = snakemake.params.section
+all_readings = readings.readings_of(section)
+verdicts = pd.concat([aggregate.read_frame(p) for p in inp.verdicts], ignore_index=True)
+tolerances = tolerance.load_tolerances(inp.tolerances, inp.paper)
+full = readings.judge_cells(pd.concat([aggregate.read_frame(p) for p in inp.tables], ignore_index=True), tolerances)
+cells = pd.concat([full.assign(reading="full", paired_with=""), *[aggregate.read_frame(p) for p in inp.cells]], ignore_index=True)
+full_claims = aggregate.read_frame(inp.claims)
+aggregate.write_frame(verdicts, snakemake.output.verdicts)
+aggregate.write_frame(cells, snakemake.output.cells)
+write_text(snakemake.output.md, readings.markdown(section, all_readings, verdicts, cells, full_claims))
