@@ -1,14 +1,17 @@
 """Trajectory optimiser of the ARHC planner: random-search initial guess, then SQP (paper Sec. V).
 
 The paper minimises eq. 6 with Matlab's ``fmincon`` (SQP) from an initial condition found by
-random search.  :func:`plan` does the same with one of three backends behind one interface; all
+random search.  :func:`plan` does the same with one of four backends behind one interface; all
 minimise the same ``J`` (:mod:`arhc.costs`) and report it at the returned plan.
 
-* ``"slsqp"`` -- ``scipy.optimize.minimize(method="SLSQP")``, the counterpart of ``fmincon``.
-  ``W_safe = 1e10`` as a hinge penalty breaks gradient solvers (docs/design.md#safety-barrier-eqs-10-11-38-39), so the barrier
+* ``"slsqp"`` -- SLSQP, the counterpart of ``fmincon``.  ``W_safe = 1e10`` as a hinge penalty
+  breaks gradient solvers (docs/design.md#safety-barrier-eqs-10-11-38-39), so the barrier
   region is posed as inequality constraints ``d^T A d >= r_barrier^2`` at every stage that can
   reach an obstacle (the exact-penalty equivalent: a feasible plan has ``J_safe = 0``) with
-  analytic Jacobians, and the objective handed to SLSQP is ``J_u + J_nav + J_info``.
+  analytic Jacobians, and the objective handed to SLSQP is ``J_u + J_nav + J_info``.  Driven by
+  its compiled step without scipy's generic wrapper (:func:`_slsqp_core`): the iterates of
+  ``"slsqp-scipy"``, bit for bit, in about 0.8x the run time.
+* ``"slsqp-scipy"`` -- the same through ``scipy.optimize.minimize(method="SLSQP")``: the reference.
 * ``"slsqp-fd"`` -- the same SLSQP, objective, constraints and starts, with gradients and
   Jacobians by forward differences (what fmincon does by default): the counterpart of the
   paper's compute effort, whose cost grows with the number of stages.
@@ -37,7 +40,7 @@ from __future__ import annotations
 import functools
 import time
 from dataclasses import dataclass, replace
-from typing import NamedTuple
+from typing import Any, Callable, NamedTuple
 
 import numpy as np
 import scipy.optimize
@@ -58,7 +61,9 @@ from arhc.costs import (
 )
 from arhc.dynamics import rollout, step, wrap_angle
 
-BACKENDS = ("slsqp", "slsqp-fd", "scp")
+BACKENDS = ("slsqp", "slsqp-scipy", "slsqp-fd", "scp")
+#: How each SLSQP backend drives the optimiser (``_solve_slsqp``).
+SLSQP_DRIVERS = {"slsqp": "core", "slsqp-scipy": "scipy", "slsqp-fd": "scipy-fd"}
 
 #: SLSQP ftol on the objective normalised to unit mean curvature (``_curvature_scale``).  The default
 #: (1e-6) stops early (docs/design.md#planner-initial-guess-and-solver: ~0.98x the start cost); this one converges to the reference.
@@ -169,8 +174,8 @@ def plan(
     starts = distinct_starts(model, candidates, costs, n_starts)
     n_starts_used = len(starts)
     for initial in starts:
-        if backend in ("slsqp", "slsqp-fd"):
-            solve = _solve_slsqp(model, initial, max_iterations, tolerance or SLSQP_FTOL, analytic=backend == "slsqp")
+        if backend in SLSQP_DRIVERS:
+            solve = _solve_slsqp(model, initial, max_iterations, tolerance or SLSQP_FTOL, SLSQP_DRIVERS[backend])
         else:
             solve = _solve_scp(model, initial, max_iterations, tolerance or SCP_TOLERANCE)
         iterate, converged, message = solve.iterate, solve.converged, solve.message
@@ -350,10 +355,16 @@ class Solve(NamedTuple):
 
 
 def _solve_slsqp(
-    model: CostModel, initial: NDArray[np.float64], max_iterations: int | None, tolerance: float, analytic: bool = True
+    model: CostModel, initial: NDArray[np.float64], max_iterations: int | None, tolerance: float, driver: str = "core"
 ) -> Solve:
-    """SLSQP from ``initial``; ``analytic=False`` lets scipy difference the objective and the
-    constraints (forward differences, as fmincon does by default) instead of the exact gradients."""
+    """SLSQP from ``initial``, driven by ``driver``:
+
+    * ``"core"``: :func:`_slsqp_core`, the compiled SLSQP step of scipy without its Python
+      wrapper (the same iterates, bit for bit: tests/test_planner.py);
+    * ``"scipy"``: ``scipy.optimize.minimize(method="SLSQP")`` with the exact gradients (the
+      reference);
+    * ``"scipy-fd"``: the same with forward-difference gradients and Jacobians (fmincon's default).
+    """
     stage, obstacle = model.reachable_pairs()
     scale = _curvature_scale(model, initial)
     form = constrained_form(_without_safety(model), model, stage, obstacle, scale, BARRIER_MARGIN)
@@ -367,22 +378,101 @@ def _solve_slsqp(
             last[2] += 1
         return last[1]
 
-    options = {"maxiter": SLSQP_MAX_ITERATIONS if max_iterations is None else max_iterations, "ftol": tolerance}
-    barrier = {"type": "ineq", "fun": lambda u: at(u)[2], **({"jac": lambda u: at(u)[3]} if analytic else {})}
-    cons = [barrier] if len(stage) else []
+    max_iterations = SLSQP_MAX_ITERATIONS if max_iterations is None else max_iterations
     try:
+        if driver == "core":
+            x, mode, iterations = _slsqp_core(at, initial, model.omega_max, len(stage) > 0, max_iterations, tolerance)
+            return Solve(x, mode == 0, iterations, last[2], SLSQP_EXIT_MODES.get(mode, f"exit mode {mode}"))
+        analytic = driver == "scipy"
+        barrier = {"type": "ineq", "fun": lambda u: at(u)[2], **({"jac": lambda u: at(u)[3]} if analytic else {})}
         result = scipy.optimize.minimize(
             lambda u: at(u)[0],
             initial,
             jac=(lambda u: at(u)[1]) if analytic else None,
             method="SLSQP",
             bounds=scipy.optimize.Bounds(-model.omega_max, model.omega_max),
-            constraints=cons,
-            options=options,
+            constraints=[barrier] if len(stage) else [],
+            options={"maxiter": max_iterations, "ftol": tolerance},
         )
     except (ValueError, ArithmeticError) as error:
         return Solve(initial, False, 0, last[2], f"SLSQP raised {error!r}")
     return Solve(np.asarray(result.x, dtype=float), bool(result.success), int(result.nit), last[2], str(result.message))
+
+
+#: SLSQP's exit modes (as scipy words them).
+SLSQP_EXIT_MODES = {
+    0: "Optimization terminated successfully",
+    2: "More equality constraints than independent variables",
+    3: "More than 3*n iterations in LSQ subproblem",
+    4: "Inequality constraints incompatible",
+    5: "Singular matrix E in LSQ subproblem",
+    6: "Singular matrix C in LSQ subproblem",
+    7: "Rank-deficient equality constraint subproblem HFTI",
+    8: "Positive directional derivative for linesearch",
+    9: "Iteration limit reached",
+}
+
+
+def _slsqp_core(
+    at: Callable[[NDArray[np.float64]], tuple],
+    initial: NDArray[np.float64],
+    omega_max: float,
+    constrained: bool,
+    max_iterations: int,
+    tolerance: float,
+) -> tuple[NDArray[np.float64], int, int]:
+    """SLSQP (Kraft 1988) by its compiled step ``scipy.optimize._slsqplib.slsqp``, without
+    scipy's generic wrapper, which costs ~8x the arithmetic per evaluation here.
+
+    ``at(u)`` returns ``(f, grad f, g, jac g)`` at ``u`` (inequalities ``g >= 0``).  The loop,
+    its state, workspace sizes and the memo of ``f`` and ``grad f`` by value (scipy's
+    ``ScalarFunction``) are those of scipy 1.17's ``_minimize_slsqp`` with box bounds
+    ``|u| <= omega_max`` and no equality constraint, so the iterates are scipy's bit for bit
+    (tests/test_planner.py; scipy is pinned for this private interface).  Returns the last
+    iterate, the exit mode (0 converged) and the iterations.
+    """
+    from scipy.optimize._slsqplib import slsqp
+
+    n = len(initial)
+    lo, hi = np.full(n, -float(omega_max)), np.full(n, float(omega_max))
+    x = np.clip(np.asarray(initial, dtype=np.float64).reshape(-1), lo, hi)
+    memo: list = [None, None, None]  # the point f and grad f were asked at, f, grad f
+
+    def values(u: NDArray[np.float64], index: int) -> Any:
+        if memo[0] is None or not np.array_equal(u, memo[0]):
+            memo[:] = [u.astype(np.float64), None, None]
+        if memo[index] is None:
+            memo[index] = at(memo[0].copy())[index - 1] if index == 1 else np.atleast_1d(at(memo[0].copy())[1])
+        return memo[index]
+
+    m = len(np.atleast_1d(at(x)[2])) if constrained else 0
+    state = {"acc": tolerance, "alpha": 0.0, "f0": 0.0, "gs": 0.0, "h1": 0.0, "h2": 0.0, "h3": 0.0, "h4": 0.0,
+             "t": 0.0, "t0": 0.0, "tol": 10.0 * tolerance, "exact": 0, "inconsistent": 0, "reset": 0, "iter": 0,
+             "itermax": int(max_iterations), "line": 0, "m": m, "meq": 0, "mode": 0, "n": n}  # fmt: skip
+    indices = np.zeros(max(m + 2 * n + 2, 1), dtype=np.int32)
+    size = n * (n + 1) // 2 + 3 * m * n + 9 * m + 8 * n * n + 35 * n + 28 + (0 if m else 2 * n * (n + 1))
+    buffer = np.zeros(max(size, 1), dtype=np.float64)
+    values(x, 1), values(x, 2)  # ScalarFunction evaluates both at construction
+    f, gradient = values(x, 1), values(x, 2)
+    multipliers = np.zeros(max(1, m + 2 * n + 2), dtype=np.float64)
+    jacobian = np.zeros((max(1, m), n), dtype=np.float64, order="F")
+    constraints = np.zeros(max(1, m), dtype=np.float64)
+    if m:
+        jacobian[:m] = np.atleast_2d(at(x)[3])
+        constraints[:m] = np.atleast_1d(at(x)[2]).ravel()
+    while True:
+        slsqp(state, f, gradient, jacobian, constraints, x, multipliers, lo, hi, buffer, indices)
+        if state["mode"] == 1:  # f and g at the new x
+            f = values(x, 1)
+            if m:
+                constraints[:m] = np.atleast_1d(at(x)[2]).ravel()
+        if state["mode"] == -1:  # their derivatives
+            gradient = values(x, 2)
+            if m:
+                jacobian[:m] = np.atleast_2d(at(x)[3])
+        if abs(state["mode"]) != 1:
+            break
+    return np.asarray(x, dtype=float), int(state["mode"]), int(state["iter"])
 
 
 class _ConvexSubproblem:

@@ -185,3 +185,17 @@ def test_plain_random_search_leaves_out_the_structured_candidates() -> None:
     with pytest.raises(ValueError, match="no initial-guess candidate"):
         plan(problem, n_candidates=0, structured=False)
     assert plan(problem, n_candidates=16, structured=False, rng=np.random.default_rng(2)).n_evaluations > 16
+
+
+def test_the_core_driver_takes_scipys_iterates_bit_for_bit() -> None:
+    """``slsqp`` (our loop around SLSQP's compiled step) and ``slsqp-scipy`` (scipy.optimize.minimize)
+    visit the same points and end at the same plan, to the bit, on the benchmark instances."""
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
+    from bench_planner import instances
+
+    for problem in [*instances(6, 10, seed=4), *instances(4, 3, seed=5), open_field()]:
+        core = plan(problem, backend="slsqp", rng=np.random.default_rng(2))
+        reference = plan(problem, backend="slsqp-scipy", rng=np.random.default_rng(2))
+        assert core.turn_rates.tobytes() == reference.turn_rates.tobytes()
+        assert (core.n_iterations, core.n_evaluations, core.message, core.fallback) == (
+            reference.n_iterations, reference.n_evaluations, reference.message, reference.fallback)
