@@ -4,7 +4,8 @@
 
 Runs are deterministic (one BLAS thread, seeded streams), so every (scenario, setting, seed,
 leg) the quick check simulates must equal the committed full run's row exactly, timing columns
-aside.  ``scripts/test.sh`` runs this after the quick check; exit status 1 on any difference.
+aside: the main grid's (``<dir>/<scenario>/legs.csv``) and every reading's
+(``<dir>/readings/<reading>/<scenario>/legs.csv``).  ``scripts/test.sh`` runs this after the quick check; exit status 1 on any difference.
 """
 
 from __future__ import annotations
@@ -18,8 +19,13 @@ from arhc.aggregate import read_frame, rows_differing_from  # noqa: E402
 
 def main(new_dir: str, committed_dir: str) -> int:
     compared, differing = 0, []
-    for legs in sorted(Path(new_dir).glob("*/legs.csv")):
-        n, found = rows_differing_from(read_frame(legs), read_frame(Path(committed_dir) / legs.parent.name / "legs.csv"))
+    new = Path(new_dir)
+    for legs in sorted([*new.glob("*/legs.csv"), *new.glob("readings/*/*/legs.csv")]):
+        committed = Path(committed_dir) / legs.relative_to(new)
+        if not committed.exists():
+            differing.append(f"{legs}: no committed counterpart {committed}")
+            continue
+        n, found = rows_differing_from(read_frame(legs), read_frame(committed))
         compared, differing = compared + n, differing + found
     for line in differing[:20]:
         print(line)

@@ -88,3 +88,24 @@ def test_write_figure4_outputs(tmp_path) -> None:
     assert png_path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     pd.testing.assert_frame_equal(pd.read_csv(csv_path), bot.bot_example(), check_exact=False, rtol=1e-12)
     assert sorted(p.name for p in csv_path.parent.iterdir()) == ["fig04.csv", "fig04.png"]  # no temp files left
+
+
+def test_cost_compute_draws_a_reading_as_a_second_row(tmp_path) -> None:
+    rng = np.random.default_rng(1)
+    rows = [
+        {"scenario": "nav-info", "setting": s, "seed": seed, "leg": leg, "cost": rng.normal(6e4, 900), "comp_s": rng.uniform(1, 2)}
+        for s in ("Short", "Adapt1") for leg in ("there", "back") for seed in range(6)
+    ]
+    default, reading = pd.DataFrame(rows), pd.DataFrame(rows).assign(cost=lambda f: f["cost"] * 2)
+    default.to_csv(tmp_path / "legs.csv", index=False)
+    (tmp_path / "r" / "nav-info").mkdir(parents=True)
+    reading.to_csv(tmp_path / "r" / "nav-info" / "legs.csv", index=False)
+    fig = cost_compute.render(tmp_path / "legs.csv", "Synthetic", reading_legs=[tmp_path / "r/nav-info/legs.csv"], reading="range-gauss5")
+    assert [ax.get_title() for ax in fig.axes] == ["outbound, default reading", "return, default reading",
+                                                  "outbound, reading range-gauss5", "return, reading range-gauss5"]
+    lower = fig.axes[2].containers[0].lines[0].get_ydata()[0]
+    upper = fig.axes[0].containers[0].lines[0].get_ydata()[0]
+    assert lower == pytest.approx(2 * upper)  # the second row draws the reading's legs
+    assert "lower row: reading range-gauss5, n = 6 paired seeds" in [t.get_text() for t in fig.legends[0].get_texts()]
+    with_none = cost_compute.render(tmp_path / "legs.csv", "Synthetic", reading_legs=[])
+    assert len(with_none.axes) == 2

@@ -217,7 +217,16 @@ def benchmark_files():
 # Code inputs: a job re-runs when the `arhc` code behind its output changes (Snakemake's own
 # `code` trigger only sees the rule's script).  Simulations depend on every module but the
 # pipeline-side ones, so editing a figure, table or claim never re-simulates.
-PIPELINE_MODULES = {"aggregate.py", "bounds.py", "claims.py", "tolerance.py", "reporting.py", "bot.py", "manifest.py", "readings.py"}
+PIPELINE_MODULES = {
+    "aggregate.py",
+    "bounds.py",
+    "claims.py",
+    "tolerance.py",
+    "reporting.py",
+    "bot.py",
+    "manifest.py",
+    "readings.py",
+}
 SIMULATION_CODE = sorted(str(path) for path in Path(repo("arhc")).glob("*.py") if path.name not in PIPELINE_MODULES)
 
 
@@ -299,14 +308,20 @@ def _check_readings():
             if scenario not in SCENARIOS:
                 raise ValueError(f"{where}.scenarios: {scenario!r} is not in `scenarios`")
             if not set(seeds) <= set(scenario_seeds(scenario)):
-                raise ValueError(f"{where}.seeds: the reading's seeds must be seeds of the main grid of {scenario!r} (paired)")
+                raise ValueError(
+                    f"{where}.seeds: the reading's seeds must be seeds of the main grid of {scenario!r} (paired)"
+                )
             try:
-                resolve_params(scenario, readings_module.reading_params(config["scenarios"][scenario]["params"], reading))
+                resolve_params(
+                    scenario, readings_module.reading_params(config["scenarios"][scenario]["params"], reading)
+                )
             except ValueError as error:
                 raise ValueError(f"{where}.alternatives.{name}: {error}") from None
     beside = config["figures"].get("reading_beside")
     if beside is not None and beside not in READINGS:
-        raise ValueError(f"config figures.reading_beside: {beside!r} is not a reading; choose one of {sorted(READINGS)}")
+        raise ValueError(
+            f"config figures.reading_beside: {beside!r} is not a reading; choose one of {sorted(READINGS)}"
+        )
 
 
 _check_readings()
@@ -319,10 +334,21 @@ def reading_beside(scenario):
         return []
     return [f"report/data/readings/{name}/{scenario}/legs.csv"]
 
+
 #: Every file the readings add (inputs of `all`).
 READING_PRODUCTS = [
-    *[path for reading in READINGS for scenario in READINGS[reading].scenarios for path in reading_runs(reading, scenario)],
+    *[
+        path
+        for reading in READINGS
+        for scenario in READINGS[reading].scenarios
+        for path in reading_runs(reading, scenario)
+    ],
     *[path for reading in READINGS for path in reading_traces(reading)],
-    *[path for reading in READINGS for name in ("legs.csv", "params.json") for path in reading_aggregates(reading, name)],
+    *[
+        path
+        for reading in READINGS
+        for name in ("legs.csv", "params.json")
+        for path in reading_aggregates(reading, name)
+    ],
     "report/readings.md",
 ]
