@@ -123,7 +123,7 @@ def test_project_tolerances_cover_every_paper_cell() -> None:
 
 
 def test_reruns_ignore_timing_only(tmp_path) -> None:
-    leg = {"name": "there", "cost": 5.0, "comp_s": 0.5, "replans": 3, "fallbacks": 0, "reached": True,
+    leg = {"name": "there", "cost": 5.0, "comp_s": 0.5, "evaluations": 40, "optimiser_evaluations": 9, "stage_evaluations": 400, "replans": 3, "fallbacks": 0, "reached": True,
            "collisions": 0, "min_clearance_m": 2.0, "sim_time_s": 30.0, "mean_horizon_s": 2.0}
     base = {"scenario": "nav-fixed", "setting": "Long", "seed": 1, "params": {}, "versions": {},
             "comp_s": 1.0, "wall_s": 2.0, "legs": [leg]}
