@@ -1,6 +1,6 @@
 # Aggregation: every result JSON of a scenario -> one tidy frame (one row per run and leg), kept
-# with the report (report/data/): small, committed with a full run, and the reference CI compares
-# the seeds it regenerates with.
+# with the report (report/data/, copied by keep.smk): small, committed with a full run, and the
+# reference CI compares the seeds it regenerates with.
 
 
 rule aggregate:
@@ -9,8 +9,8 @@ rule aggregate:
         runs=lambda wildcards: run_files(wildcards.scenario),
         code=code("aggregate"),
     output:
-        legs="report/data/{scenario}/legs.csv",
-        params="report/data/{scenario}/params.json",
+        legs="results/aggregate/{scenario}/legs.csv",
+        params="results/aggregate/{scenario}/params.json",
     log:
         "logs/aggregate/{scenario}.log",
     benchmark:

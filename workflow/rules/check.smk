@@ -30,8 +30,8 @@ rule claims:
         legs=aggregate_files(SCENARIOS),
         fig04="results/fig04.csv",
         paper=repo(config["paper_values"]),
-        traces=[path for scenario in SCENARIOS for path in trace_files(scenario)],
-        trace_results=[path for scenario in SCENARIOS for path in trace_files(scenario, TRACE_RESULT)],
+        traces=[path for scenario in SCENARIOS for path in trace_files(scenario, KEPT_TRACE)],
+        trace_results=[path for scenario in SCENARIOS for path in trace_files(scenario, KEPT_TRACE_RESULT)],
         code=code("claims", "aggregate", "results", "sensors", "dynamics", "bot"),
     output:
         report("results/claims.csv", caption="../report/claims.rst", category="Claims"),

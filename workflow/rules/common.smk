@@ -30,6 +30,11 @@ CONDA_ENV = "../envs/arhc.yaml"
 RUN = "results/runs/{scenario}/{setting}/seed{seed}.json"
 TRACE = "results/traces/{scenario}/{setting}/seed{seed}.npz"
 TRACE_RESULT = "results/traces/{scenario}/{setting}/seed{seed}.json"
+# Committed copies (workflow/rules/keep.smk): figures, claims and the re-run check read these, so a
+# fresh clone redraws and re-checks without re-simulating.
+KEPT_TRACE = "report/data/" + TRACE.removeprefix("results/")
+KEPT_TRACE_RESULT = "report/data/" + TRACE_RESULT.removeprefix("results/")
+KEPT_RUN = "report/data/" + RUN.removeprefix("results/")
 
 
 def one_of(names):
@@ -165,7 +170,7 @@ def table_inputs(wildcards):
     }
 
 
-def traced_run(figure, pattern=TRACE):
+def traced_run(figure, pattern=KEPT_TRACE):
     """Trace file(s) drawn by a trace figure: its configured setting, or every setting."""
     run = config["figures"][figure]
     scenario = TRACE_FIGURES[figure].scenario
@@ -181,7 +186,9 @@ def figure_options(figure):
 
 
 #: Every trace re-run and the batch result of the same (scenario, setting, seed).
-RERUNS = [(TRACE_RESULT.format(**run), RUN.format(**run)) for scenario in SCENARIOS for run in traced_runs(scenario)]
+RERUNS = [
+    (KEPT_TRACE_RESULT.format(**run), KEPT_RUN.format(**run)) for scenario in SCENARIOS for run in traced_runs(scenario)
+]
 
 
 def blocks_of(scenario):
@@ -218,11 +225,14 @@ def code(*modules):
     return [repo(f"arhc/{module}.py") for module in dict.fromkeys(modules)]
 
 
+KEPT_PATTERNS = (KEPT_TRACE, KEPT_TRACE_RESULT, KEPT_RUN)
+
 #: Every file the pipeline makes (inputs of `all`, see the Snakefile).
 ALL_PRODUCTS = [
     *[f"results/params/{scenario}.yaml" for scenario in SCENARIOS],
     *[path for scenario in SCENARIOS for path in run_files(scenario)],
     *[path for scenario in SCENARIOS for pattern in (TRACE, TRACE_RESULT) for path in trace_files(scenario, pattern)],
+    *[path for scenario in SCENARIOS for pattern in KEPT_PATTERNS for path in trace_files(scenario, pattern)],
     *[f"report/data/{scenario}/{name}" for scenario in SCENARIOS for name in ("legs.csv", "params.json")],
     *[f"report/tables/{table}.{ext}" for table in TABLES for ext in ("csv", "md")],
     *[f"report/tables/summary-{scenario}.{ext}" for scenario in SCENARIOS for ext in ("csv", "md")],

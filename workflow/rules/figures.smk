@@ -52,7 +52,7 @@ rule trace_figure:
     """Figures 5 and 9-13: drawn from the traced run(s) configured in `figures.<figure>`."""
     input:
         traces=lambda wildcards: traced_run(wildcards.figure),
-        results=lambda wildcards: traced_run(wildcards.figure, TRACE_RESULT),
+        results=lambda wildcards: traced_run(wildcards.figure, KEPT_TRACE_RESULT),
         code=lambda wildcards: code(f"figures/{wildcards.figure}", "figures/common"),
     output:
         report("report/figures/{figure}.png", caption="../report/figure.rst", category="Figures"),
