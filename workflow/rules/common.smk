@@ -32,9 +32,9 @@ TRACE = "results/traces/{scenario}/{setting}/seed{seed}.npz"
 TRACE_RESULT = "results/traces/{scenario}/{setting}/seed{seed}.json"
 # Committed copies (workflow/rules/keep.smk): figures, claims and the re-run check read these, so a
 # fresh clone redraws and re-checks without re-simulating.
-KEPT_TRACE = "report/data/" + TRACE.removeprefix("results/")
-KEPT_TRACE_RESULT = "report/data/" + TRACE_RESULT.removeprefix("results/")
-KEPT_RUN = "report/data/" + RUN.removeprefix("results/")
+KEPT_TRACE = "report/data/traces/{scenario}/{setting}/seed{seed}.npz"
+KEPT_TRACE_RESULT = "report/data/traces/{scenario}/{setting}/seed{seed}.json"
+KEPT_RUN = "report/data/runs/{scenario}/{setting}/seed{seed}.json"
 
 
 def one_of(names):
