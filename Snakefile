@@ -37,6 +37,11 @@ os.environ[_search_path] = os.pathsep.join(filter(None, [workflow.basedir, os.en
 workdir: os.path.join(workflow.basedir, config["output_dir"])
 
 
+# Front page of `snakemake --report report/report.html`: generated from the results by rule
+# report_description (report.smk), so the HTML report carries the claims and the tables beside the paper.
+report: os.path.join(config["output_dir"], "report/workflow.rst")
+
+
 include: "workflow/rules/common.smk"
 include: "workflow/rules/simulate.smk"
 include: "workflow/rules/aggregate.smk"

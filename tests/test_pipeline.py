@@ -157,3 +157,16 @@ def test_a_figure_is_a_target_of_its_own() -> None:
     block = re.search(r"rule cost_compute_figure:.*?input: ([^\n]+)", run.stdout, re.S).group(1)
     assert "report/data/nav-fixed/legs.csv" in block and "results/runs" not in block
     assert "arhc/figures/cost_compute.py" in block
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("target", ["report/figures/fig06.png", "report/figures/fig05.png", "report/index.md"])
+def test_a_fresh_clone_rebuilds_without_simulating(tmp_path: Path, target: str) -> None:
+    """On a fresh clone (no results/, no metadata, checkout mtimes) a product is re-drawn from report/data/."""
+    clone = tmp_path / "clone"
+    subprocess.run(["git", "clone", "--quiet", str(ROOT), str(clone)], check=True, timeout=120)
+    command = [SNAKEMAKE, "--directory", str(clone), "--snakefile", str(clone / "Snakefile"), "--dry-run", target]
+    run = subprocess.run(command, capture_output=True, text=True, timeout=300, cwd=clone)
+    assert run.returncode == 0, run.stdout + run.stderr
+    planned = job_counts(run.stdout) if "Job stats:" in run.stdout else {}
+    assert not {"simulate", "trace", "aggregate"} & set(planned), planned

@@ -12,8 +12,13 @@ rule compare:
         batch_runs=[batch for _, batch in RERUNS],
         code=code("tolerance", "aggregate"),
     output:
-        cells="results/compare/cells.csv",
-        reruns="results/compare/reruns.csv",
+        cells=report(
+            "report/data/compare/cells.csv",
+            caption="../report/cells.rst",
+            category="Comparison",
+            labels={"file": "every table cell against the paper"},
+        ),
+        reruns="report/data/compare/reruns.csv",
     log:
         "logs/compare.log",
     benchmark:
@@ -34,7 +39,12 @@ rule claims:
         trace_results=[path for scenario in SCENARIOS for path in trace_files(scenario, KEPT_TRACE_RESULT)],
         code=code("claims", "aggregate", "results", "sensors", "dynamics", "bot"),
     output:
-        report("results/claims.csv", caption="../report/claims.rst", category="Claims"),
+        report(
+            "report/data/claims.csv",
+            caption="../report/claims.rst",
+            category="Claims",
+            labels={"file": "every claim and test"},
+        ),
     log:
         "logs/claims.log",
     benchmark:
@@ -51,8 +61,8 @@ rule claims:
 rule check:
     """Target: fail, naming each cell, if a table cell is outside its tolerance or a re-run differs."""
     input:
-        cells="results/compare/cells.csv",
-        reruns="results/compare/reruns.csv",
+        cells="report/data/compare/cells.csv",
+        reruns="report/data/compare/reruns.csv",
         code=code("tolerance"),
     output:
         "results/check.txt",

@@ -238,7 +238,8 @@ ALL_PRODUCTS = [
     *[f"report/tables/summary-{scenario}.{ext}" for scenario in SCENARIOS for ext in ("csv", "md")],
     *[f"report/figures/{figure}.png" for figure in FIGURES],
     "results/fig04.csv",
-    "results/claims.csv",
-    "results/compare/cells.csv",
-    "results/compare/reruns.csv",
+    "report/data/claims.csv",
+    "report/data/compare/cells.csv",
+    "report/data/compare/reruns.csv",
+    "report/workflow.rst",
 ]

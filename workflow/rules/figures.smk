@@ -1,6 +1,14 @@
 # Figures 4-13 (listed in arhc/manifest.py).  Figure rules read aggregates or traces only:
 # restyling never re-simulates.  Every figure's caption comes from the manifest through the
-# `heading` and `caption` params of ../report/figure.rst.
+# `heading` and `caption` params of ../report/figure.rst; the HTML report files each under its
+# scenario with its number and title as labels.
+
+
+def figure_report(figure):
+    """Subcategory and labels of one figure in the HTML report."""
+    spec = manifest.FIGURES[figure]
+    scenario = spec.scenario or "bearings-only example"
+    return {"subcategory": scenario, "labels": {"figure": f"Fig. {int(figure[3:])}", "shows": spec.title}}
 
 
 rule fig04:
@@ -8,7 +16,12 @@ rule fig04:
     input:
         code=code("bot", "information", "figures/fig04", "figures/common"),
     output:
-        png=report("report/figures/fig04.png", caption="../report/figure.rst", category="Figures"),
+        png=report(
+            "report/figures/fig04.png",
+            caption="../report/figure.rst",
+            category="Figures",
+            **figure_report("fig04"),
+        ),
         csv="results/fig04.csv",
     log:
         "logs/figures/fig04.log",
@@ -29,7 +42,13 @@ rule cost_compute_figure:
         legs=lambda wildcards: f"report/data/{COST_COMPUTE_FIGURES[wildcards.figure].scenario}/legs.csv",
         code=code("figures/cost_compute", "figures/common"),
     output:
-        report("report/figures/{figure}.png", caption="../report/figure.rst", category="Figures"),
+        report(
+            "report/figures/{figure}.png",
+            caption="../report/figure.rst",
+            category="Figures",
+            subcategory=lambda wildcards: figure_report(wildcards.figure)["subcategory"],
+            labels=lambda wildcards: figure_report(wildcards.figure)["labels"],
+        ),
     log:
         "logs/figures/{figure}.log",
     benchmark:
@@ -55,7 +74,13 @@ rule trace_figure:
         results=lambda wildcards: traced_run(wildcards.figure, KEPT_TRACE_RESULT),
         code=lambda wildcards: code(f"figures/{wildcards.figure}", "figures/common"),
     output:
-        report("report/figures/{figure}.png", caption="../report/figure.rst", category="Figures"),
+        report(
+            "report/figures/{figure}.png",
+            caption="../report/figure.rst",
+            category="Figures",
+            subcategory=lambda wildcards: figure_report(wildcards.figure)["subcategory"],
+            labels=lambda wildcards: figure_report(wildcards.figure)["labels"],
+        ),
     log:
         "logs/figures/{figure}.log",
     benchmark:

@@ -1,4 +1,5 @@
-# The generated report: report/index.md (also `snakemake --report report.html`).
+# The generated reports: report/index.md (Markdown) and report/workflow.rst, the front page of
+# Snakemake's HTML report (`snakemake --report report/report.html`, see the global `report:` in the Snakefile).
 
 
 rule report_index:
@@ -8,9 +9,9 @@ rule report_index:
         summaries=expand("report/tables/summary-{scenario}.md", scenario=SCENARIOS),
         figures=expand("report/figures/{figure}.png", figure=FIGURES),
         params=expand("report/data/{scenario}/params.json", scenario=SCENARIOS),
-        claims="results/claims.csv",
-        cells="results/compare/cells.csv",
-        reruns="results/compare/reruns.csv",
+        claims="report/data/claims.csv",
+        cells="report/data/compare/cells.csv",
+        reruns="report/data/compare/reruns.csv",
         code=code("reporting", "manifest"),
     output:
         "report/index.md",
@@ -23,3 +24,23 @@ rule report_index:
         benchmarks=benchmark_files(),
     script:
         "../scripts/report.py"
+
+
+rule report_description:
+    """report/workflow.rst: front page of `snakemake --report` (claims, deviations, tables beside the paper)."""
+    input:
+        tables=expand("report/tables/{table}.csv", table=TABLES),
+        claims="report/data/claims.csv",
+        cells="report/data/compare/cells.csv",
+        reruns="report/data/compare/reruns.csv",
+        code=code("htmlreport", "manifest"),
+    output:
+        "report/workflow.rst",
+    log:
+        "logs/report_description.log",
+    conda:
+        CONDA_ENV
+    params:
+        config=config,
+    script:
+        "../scripts/report_rst.py"

@@ -7,7 +7,16 @@ rule table:
         unpack(table_inputs),
         code=code("aggregate", "bounds", "manifest"),
     output:
-        csv=report("report/tables/{table}.csv", caption="../report/table.rst", category="Tables"),
+        csv=report(
+            "report/tables/{table}.csv",
+            caption="../report/table.rst",
+            category="Tables",
+            subcategory="Tables 1-6 beside the paper",
+            labels=lambda wildcards: {
+                "table": f"Table {wildcards.table.removeprefix('table')}",
+                "scenarios": ", ".join(manifest.TABLES[wildcards.table].scenarios),
+            },
+        ),
         md="report/tables/{table}.md",
     log:
         "logs/tables/{table}.log",
@@ -31,7 +40,13 @@ rule summary_table:
         legs="report/data/{scenario}/legs.csv",
         code=code("aggregate"),
     output:
-        csv=report("report/tables/summary-{scenario}.csv", caption="../report/summary.rst", category="Tables"),
+        csv=report(
+            "report/tables/summary-{scenario}.csv",
+            caption="../report/summary.rst",
+            category="Tables",
+            subcategory="Runs per scenario",
+            labels={"scenario": "{scenario}"},
+        ),
         md="report/tables/summary-{scenario}.md",
     log:
         "logs/tables/summary-{scenario}.log",

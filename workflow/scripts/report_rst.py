@@ -1,0 +1,16 @@
+"""Write the workflow description of Snakemake's HTML report from the claims, comparison and tables."""
+
+import sys
+
+from arhc import htmlreport
+
+sys.stderr = sys.stdout = open(snakemake.log[0], "w")
+
+htmlreport.write_workflow_rst(
+    snakemake.output[0],
+    claims=snakemake.input.claims,
+    cells=snakemake.input.cells,
+    reruns=snakemake.input.reruns,
+    tables=snakemake.input.tables,
+    config=snakemake.params.config,
+)
