@@ -216,7 +216,17 @@ def benchmark_files():
 # Code inputs: a job re-runs when the `arhc` code behind its output changes (Snakemake's own
 # `code` trigger only sees the rule's script).  Simulations depend on every module but the
 # pipeline-side ones, so editing a figure, table or claim never re-simulates.
-PIPELINE_MODULES = {"aggregate.py", "bounds.py", "claims.py", "tolerance.py", "reporting.py", "bot.py", "manifest.py"}
+PIPELINE_MODULES = {
+    "aggregate.py",
+    "bounds.py",
+    "claims.py",
+    "tolerance.py",
+    "reporting.py",
+    "htmlreport.py",
+    "progress.py",
+    "bot.py",
+    "manifest.py",
+}
 SIMULATION_CODE = sorted(str(path) for path in Path(repo("arhc")).glob("*.py") if path.name not in PIPELINE_MODULES)
 
 
