@@ -15,6 +15,7 @@ import os
 import platform
 import subprocess
 import sys
+import textwrap
 from collections.abc import Iterable, Mapping, Sequence
 from importlib import metadata
 from pathlib import Path
@@ -32,6 +33,7 @@ PACKAGES = ("arhc", "numpy", "scipy", "pandas", "matplotlib", "numba", "cvxpy", 
 SESSION_GAP_S = 60.0  # idle time [s] that separates two Snakemake invocations in the job records
 VERDICT_MARK = {HOLDS: "✅ holds", FAILS: "❌ does not hold", INCONCLUSIVE: "❔ inconclusive", NOT_EVALUATED: "– not evaluated"}
 IDENTITY_MARK = "🟰 identity"
+WIDTH = 100  # prose is wrapped to this width; tables keep long text in lists below them (no line over 400)
 
 
 # -- environment -----------------------------------------------------------------------------
@@ -120,6 +122,37 @@ def last_session(jobs: pd.DataFrame, gap_s: float = SESSION_GAP_S) -> pd.DataFra
 
 
 # -- sections --------------------------------------------------------------------------------
+def wrap(text: str, indent: str = "") -> str:
+    """A paragraph (or a list item, with ``indent`` on its continuation lines) wrapped to ``WIDTH``."""
+    return textwrap.fill(text, WIDTH, subsequent_indent=indent, break_long_words=False, break_on_hyphens=False)
+
+
+def wrap_prose(markdown: str) -> str:
+    """Every line of prose (not a table row) longer than ``WIDTH`` wrapped; list items keep their indent."""
+    out = []
+    for line in markdown.splitlines():
+        if len(line) <= WIDTH or line.lstrip().startswith("|"):
+            out.append(line)
+            continue
+        body = line.lstrip()
+        indent = " " * (len(line) - len(body)) + ("  " if body.startswith(("- ", "* ")) else "")
+        out.append(" " * (len(line) - len(body)) + wrap(body, indent))
+    return "\n".join(out) + ("\n" if markdown.endswith("\n") else "")
+
+
+def numbered_reasons(reasons: pd.Series) -> tuple[list[str], list[str]]:
+    """Short references ``[R1]``... for long, often repeated texts, and the texts in order of first use."""
+    texts = list(dict.fromkeys(reasons.fillna("").astype(str)))
+    refs = [f"[R{texts.index(text) + 1}]" for text in reasons.fillna("").astype(str)]
+    return refs, texts
+
+
+def reasons_list(texts: Sequence[str], refs: Iterable[str] | None = None) -> str:
+    """The texts behind ``refs`` (default: all of them) as a Markdown list."""
+    numbers = [int(ref[2:-1]) for ref in dict.fromkeys(refs)] if refs is not None else range(1, len(texts) + 1)
+    return "\n".join(wrap(f"- **[R{i}]** {texts[i - 1]}", "  ") for i in numbers) + "\n"
+
+
 def _markdown_table(frame: pd.DataFrame) -> str:
     def text(v: Any) -> str:
         if isinstance(v, float):
@@ -139,33 +172,37 @@ def claims_section(claims: pd.DataFrame) -> str:
     counts = results["verdict"].value_counts()
     checks = identities["note"].astype(str).str.removeprefix("code check: ").value_counts()
     out = ["## Claims of the paper\n"]
-    out.append(
+    out.append(wrap(
         f"**{len(results)} results:** " + ", ".join(f"{VERDICT_MARK[v]}: {int(counts.get(v, 0))}" for v in VERDICT_MARK)
         + f".  **{len(identities)} identities** of the model, not counted as results (their numerical check of the code: "
-        + (", ".join(f"{v}: {int(k)}" for v, k in checks.items()) or "none") + ").\n"
-    )
-    out.append(
+        + (", ".join(f"{v}: {int(k)}" for v, k in checks.items()) or "none") + ")."
+    ) + "\n")
+    out.append(wrap(
         "Each claim quotes the sentence of the paper it tests and is tested on the regenerated data: a statistic over seeds "
         "(paired: the same forest and noise for every setting of a seed) or traced runs, its 95% percentile-bootstrap "
         "interval and the hypothesis it should satisfy.  *Holds*: the whole interval satisfies it; *does not hold*: the "
         "whole interval violates it; *inconclusive*: the interval straddles the boundary, or the test rests on fewer than "
         "`claims.min_samples` seeds.  A claim holds when all its tests hold and does not hold when any does not (a claim "
         "about *some* case: when any holds, and when none does).  An *identity* is true for any data in the model (the "
-        "reason is given); its tests only check the code.  Definitions: `arhc/claims.py`.\n"
-    )
+        "reason is given); its tests only check the code.  Definitions: `arhc/claims.py`.  The table gives "
+        "the verdicts; the paper's sentence and the evidence of each claim follow it."
+    ) + "\n")
 
     table = pd.DataFrame(
         {
             "claim": summary["claim"],
-            "the paper says": [f"“{q}” ({s})" for q, s in zip(summary["quote"], summary["source"])],
             "kind": summary["kind"],
             "verdict": [IDENTITY_MARK if v == IDENTITY else VERDICT_MARK[v] for v in summary["verdict"]],
-            "evidence": summary["evidence"],
+            "source": summary["source"],
         }
     )
     out.append(_markdown_table(table))
+    out.append("\n".join(
+        wrap(f"- **{c}**: the paper says “{q}”", "  ") + "\n" + wrap(f"  *Evidence:* {e}", "  ")
+        for c, q, e in zip(summary["claim"], summary["quote"], summary["evidence"])
+    ) + "\n")
     out.append("\n<details><summary>What each claim measures</summary>\n")
-    out.append("\n" + "\n".join(f"- **{c}**: {s}" for c, s in zip(summary["claim"], summary["statement"])) + "\n\n</details>\n")
+    out.append("\n" + "\n".join(wrap(f"- **{c}**: {s}", "  ") for c, s in zip(summary["claim"], summary["statement"])) + "\n\n</details>\n")
     out.append("\n<details><summary>Every test (of an identity: a check of the code)</summary>\n")
     tests = claims[claims["level"] == "test"]
     tests = tests.assign(
@@ -182,22 +219,26 @@ def tolerance_section(cells: pd.DataFrame, reruns: pd.DataFrame) -> str:
     not_compared = cells[cells["kind"] == "not_compared"]
     failed = cells[cells["passed"].map(lambda p: str(p) == "False")]
     out = ["## Comparison with the paper's tables\n"]
-    out.append(
+    out.append(wrap(
         f"{len(compared)} cells compared with config/paper_values.yaml by the principle config/tolerances.yaml "
         f"states for each; **{len(deviating)} cells are not reproduced** (kind `deviates`: they fail their "
         f"column's principle; listed below with the reason); {len(not_compared)} cells are shown but not "
         "comparable (Matlab seconds).  Deviating and not-compared cells stay inside a regression band around "
         "the committed full run (config/regression_bands.yaml), and every cost stays above the straight-line "
-        f"bound of its leg.  **{len(failed)} cells fail** (`snakemake check` fails on these).\n"
-    )
+        f"bound of its leg.  **{len(failed)} cells fail** (`snakemake check` fails on these).  Reasons are "
+        "numbered ([R1], ...) and listed below each table."
+    ) + "\n")
+    refs, texts = numbered_reasons(cells["reason"])
+    cells = cells.assign(reason=refs)
     if len(failed):
         out.append(_markdown_table(failed[["cell", "ours", "paper", "kind", "tol", "band_low", "band_high", "lower_bound"]]))
     if len(deviating):
         out.append("\n**Not reproduced (deviations from the paper).**\n")
-        out.append(_markdown_table(deviating[["cell", "ours", "ci_low", "ci_high", "paper", "reason"]]))
+        out.append(_markdown_table(cells.loc[deviating.index, ["cell", "ours", "ci_low", "ci_high", "paper", "reason"]]))
+        out.append("\n" + reasons_list(texts, cells.loc[deviating.index, "reason"]))
     out.append("\n<details><summary>Every compared cell and its reason</summary>\n")
     columns = ["cell", "ours", "ci_low", "ci_high", "paper", "kind", "tol", "band_low", "band_high", "lower_bound", "passed", "reason"]
-    out.append("\n" + _markdown_table(cells[columns]) + "\n</details>\n")
+    out.append("\n" + _markdown_table(cells[columns]) + "\n" + reasons_list(texts) + "\n</details>\n")
     identical = reruns["identical"].map(lambda v: str(v) == "True")
     out.append(
         f"\n**Reproducibility.** {int(identical.sum())} of {len(reruns)} traced re-runs reproduce the batch "
@@ -226,9 +267,10 @@ def figures_section(figures: Sequence[str | Path], index_dir: Path) -> str:
 
 
 def summaries_section(summaries: Sequence[str | Path]) -> str:
-    out = ["## Runs per scenario\n", "Counts of runs and mean (median) of every metric per setting and leg; full statistics in the CSV beside each file.\n"]
+    out = ["## Runs per scenario\n", "Counts of runs, then every metric per setting and leg as mean (median); full statistics in the CSV beside each file.\n"]
     for path in map(Path, summaries):
-        out.append(f"### {path.stem.removeprefix('summary-')}\n\n{path.read_text()}")
+        header, _, rest = path.read_text().partition("\n")  # metric columns read "mean (median)": said once above
+        out.append(f"### {path.stem.removeprefix('summary-')}\n\n{header.replace(' mean (median)', '')}\n{rest}")
     return "\n".join(out)
 
 
@@ -318,4 +360,4 @@ def write_index(
         assumptions_section(config, params),
         environment_section(config, benchmarks),
     ]
-    write_text(out, "\n".join(parts))
+    write_text(out, wrap_prose("\n".join(parts)))

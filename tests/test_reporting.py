@@ -26,7 +26,8 @@ def test_job_times_from_benchmark_files(tmp_path) -> None:
     assert totals["jobs"] == 2 and totals["missing"] == 1 and totals["cpu_s"] == 2.5
 
 
-def test_write_index_has_every_section(tmp_path) -> None:
+def write_sample_index(tmp_path, words: int = 1) -> str:
+    """Write an index from small synthetic inputs; ``words`` repeats every free text (quotes, reasons...)."""
     (tmp_path / "table2.md").write_text("| | a |\n|---|---|\n| Short | 1 · paper 1 |\n")
     (tmp_path / "summary-nav-fixed.md").write_text("| setting |\n|---|\n| Short |\n")
     params = tmp_path / "nav-fixed" / "params.json"
@@ -34,8 +35,8 @@ def test_write_index_has_every_section(tmp_path) -> None:
     params.write_text('{"Short": {"n_trees": 100, "weights": {"w_u0": 0.5}}}')
     claims = pd.DataFrame(
         [
-            {"claim": "c1", "level": "claim", "kind": "result", "test": "", "statement": "s", "quote": "q", "source": "Sec. V",
-             "verdict": "holds", "n": 3, "note": "", "evidence": "1 test(s): 1 holds"},
+            {"claim": "c1", "level": "claim", "kind": "result", "test": "", "statement": " ".join(["s"] * words), "quote": " ".join(["q"] * words), "source": "Sec. V",
+             "verdict": "holds", "n": 3, "note": "", "evidence": " ".join(["1 test(s): 1 holds"] * words)},
             {"claim": "c1", "level": "test", "kind": "result", "test": "t", "statement": "s", "quote": "q", "source": "Sec. V",
              "estimate": -1.0, "ci_low": -2.0, "ci_high": -0.5, "hypothesis": "< 0", "n": 3, "verdict": "holds", "note": ""},
         ]
@@ -43,25 +44,38 @@ def test_write_index_has_every_section(tmp_path) -> None:
     claims.to_csv(tmp_path / "claims.csv", index=False)
     pd.DataFrame([{"cell": "table2.Short.a", "ours": 1.0, "paper": 2.0, "ci_low": 0.5, "ci_high": 1.5, "kind": "relative",
                    "tol": 0.1, "band_low": None, "band_high": None, "lower_bound": None, "passed": False,
-                   "reason": "r"}]).to_csv(tmp_path / "cells.csv", index=False)
+                   "reason": " ".join(["r"] * words)}]).to_csv(tmp_path / "cells.csv", index=False)
     pd.DataFrame([{"rerun": "x", "batch": "y", "identical": True, "difference": ""}]).to_csv(tmp_path / "reruns.csv", index=False)
     config = {"run_label": "test", "seeds": {"first": 0, "count": 3}, "batch_size": 1,
               "bootstrap": {"resamples": 100, "confidence": 0.95, "seed": 1},
-              "assumptions": ["an assumption"], "scenarios": {"nav-fixed": {"params": {"n_trees": 100}}}}
+              "assumptions": [" ".join(["an assumption"] * words)], "scenarios": {"nav-fixed": {"params": {"n_trees": 100}}}}
     out = tmp_path / "report" / "index.md"
     reporting.write_index(
         out, tables=[tmp_path / "table2.md"], summaries=[tmp_path / "summary-nav-fixed.md"], figures=[tmp_path / "report/figures/fig06.png"],
         params=[params], claims=tmp_path / "claims.csv", cells=tmp_path / "cells.csv", reruns=tmp_path / "reruns.csv",
         config=config, benchmarks=[],
     )
-    text = out.read_text()
+    return out.read_text()
+
+
+def test_write_index_has_every_section(tmp_path) -> None:
+    text = write_sample_index(tmp_path)
     for heading in ("# Reproduction report: test", "## Claims of the paper", "## Comparison with the paper's tables", "## Tables 1-6",
                     "## Figures 4-13", "## Runs per scenario", "## Assumptions", "## Run"):
         assert heading in text
-    assert "**1 cells fail**" in text and "table2.Short.a" in text
-    assert "| c1 | “q” (Sec. V) | result | ✅ holds | 1 test(s): 1 holds |" in text
+    assert "**1 cells fail**" in " ".join(text.split()) and "table2.Short.a" in text
+    assert "| c1 | result | ✅ holds | Sec. V |" in text
+    assert "- **c1**: the paper says “q”\n  *Evidence:* 1 test(s): 1 holds" in text
+    assert "| table2.Short.a | 1 | 0.5 | 1.5 | 2 | relative | 0.1 |" in text and "- **[R1]** r" in text
     assert "### Figure 6. Navigation with fixed-radius obstacles (nav-fixed)\n\n![fig06](figures/fig06.png)\n\nFinal trajectory cost" in text
     assert "### Table 2. Adaptive parameters" in text
     assert "- an assumption" in text and "| n_trees | 100 | config |" in text
     assert "1 of 1 traced re-runs reproduce" in text
     assert "**Machine.** cores:" in text and "snakemake" in text
+
+
+def test_index_lines_stay_readable(tmp_path) -> None:
+    """Long quotes, evidence, reasons and assumptions go to wrapped lists: no line over 400 characters."""
+    text = write_sample_index(tmp_path, words=60)
+    assert "r r r" in text and "q q q" in text
+    assert max(map(len, text.splitlines())) <= 400
