@@ -9,6 +9,7 @@
 # workflow/scripts/, all computation in the `arhc` package.
 
 
+import logging
 import os
 
 from snakemake.utils import min_version, validate
@@ -30,6 +31,14 @@ for _threads_variable in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_TH
 # an existing (optional, hence not an `envvars:` requirement) search path is kept after it.
 _search_path = "PYTHONPATH"
 os.environ[_search_path] = os.pathsep.join(filter(None, [workflow.basedir, os.environ.get(_search_path)]))
+
+
+# Console: an estimate of the time left under each "N of M steps done" line (arhc/progress.py).
+from arhc.progress import TimeLeft
+
+_snakemake_logger = logging.getLogger("snakemake.logging")
+if not any(isinstance(handler, TimeLeft) for handler in _snakemake_logger.handlers):
+    _snakemake_logger.addHandler(TimeLeft())
 
 
 # Every output goes below `output_dir`; inputs from the repository (code, paper values) are

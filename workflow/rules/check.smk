@@ -25,6 +25,8 @@ rule compare:
         "results/benchmarks/compare.tsv"
     conda:
         CONDA_ENV
+    message:
+        "table cells against the paper, re-runs against batch runs -> {output.cells}"
     script:
         "../scripts/compare.py"
 
@@ -54,6 +56,8 @@ rule claims:
     params:
         bootstrap=config["bootstrap"],
         thresholds=config["claims"],
+    message:
+        "claims of the paper on the regenerated data -> {output}"
     script:
         "../scripts/claims.py"
 

@@ -185,6 +185,13 @@ def figure_options(figure):
     return {key: value for key, value in config["figures"][figure].items() if key not in ("setting", "seed")}
 
 
+def figure_report(figure):
+    """Subcategory and labels of one figure in the HTML report."""
+    spec = manifest.FIGURES[figure]
+    scenario = spec.scenario or "bearings-only example"
+    return {"subcategory": scenario, "labels": {"figure": f"Fig. {int(figure[3:])}", "shows": spec.title}}
+
+
 #: Every trace re-run and the batch result of the same (scenario, setting, seed).
 RERUNS = [
     (KEPT_TRACE_RESULT.format(**run), KEPT_RUN.format(**run)) for scenario in SCENARIOS for run in traced_runs(scenario)

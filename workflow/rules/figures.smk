@@ -4,13 +4,6 @@
 # scenario with its number and title as labels.
 
 
-def figure_report(figure):
-    """Subcategory and labels of one figure in the HTML report."""
-    spec = manifest.FIGURES[figure]
-    scenario = spec.scenario or "bearings-only example"
-    return {"subcategory": scenario, "labels": {"figure": f"Fig. {int(figure[3:])}", "shows": spec.title}}
-
-
 rule fig04:
     """Figure 4: information, its velocity and acceleration in the bearings-only example."""
     input:

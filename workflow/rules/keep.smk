@@ -19,6 +19,8 @@ rule keep_aggregate:
         name=r"legs\.csv|params\.json",
     conda:
         CONDA_ENV
+    message:
+        "keep {output}"
     shell:
         "cp {input} {output} 2> {log}"
 
@@ -36,5 +38,7 @@ rule keep_run:
         ext="json|npz",
     conda:
         CONDA_ENV
+    message:
+        "keep {output}"
     shell:
         "cp {input} {output} 2> {log}"

@@ -22,6 +22,8 @@ rule report_index:
     params:
         config=config,
         benchmarks=benchmark_files(),
+    message:
+        "report -> {output}"
     script:
         "../scripts/report.py"
 
@@ -42,5 +44,7 @@ rule report_description:
         CONDA_ENV
     params:
         config=config,
+    message:
+        "front page of the HTML report -> {output}"
     script:
         "../scripts/report_rst.py"
