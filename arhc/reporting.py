@@ -172,12 +172,12 @@ def claims_section(claims: pd.DataFrame) -> str:
     counts = results["verdict"].value_counts()
     checks = identities["note"].astype(str).str.removeprefix("code check: ").value_counts()
     out = ["## Claims of the paper\n"]
-    out.append(wrap(
+    out.append(
         f"**{len(results)} results:** " + ", ".join(f"{VERDICT_MARK[v]}: {int(counts.get(v, 0))}" for v in VERDICT_MARK)
         + f".  **{len(identities)} identities** of the model, not counted as results (their numerical check of the code: "
-        + (", ".join(f"{v}: {int(k)}" for v, k in checks.items()) or "none") + ")."
-    ) + "\n")
-    out.append(wrap(
+        + (", ".join(f"{v}: {int(k)}" for v, k in checks.items()) or "none") + ").\n"
+    )
+    out.append(
         "Each claim quotes the sentence of the paper it tests and is tested on the regenerated data: a statistic over seeds "
         "(paired: the same forest and noise for every setting of a seed) or traced runs, its 95% percentile-bootstrap "
         "interval and the hypothesis it should satisfy.  *Holds*: the whole interval satisfies it; *does not hold*: the "
@@ -185,8 +185,8 @@ def claims_section(claims: pd.DataFrame) -> str:
         "`claims.min_samples` seeds.  A claim holds when all its tests hold and does not hold when any does not (a claim "
         "about *some* case: when any holds, and when none does).  An *identity* is true for any data in the model (the "
         "reason is given); its tests only check the code.  Definitions: `arhc/claims.py`.  The table gives "
-        "the verdicts; the paper's sentence and the evidence of each claim follow it."
-    ) + "\n")
+        "the verdicts; the paper's sentence and the evidence of each claim follow it.\n"
+    )
 
     table = pd.DataFrame(
         {
@@ -219,15 +219,15 @@ def tolerance_section(cells: pd.DataFrame, reruns: pd.DataFrame) -> str:
     not_compared = cells[cells["kind"] == "not_compared"]
     failed = cells[cells["passed"].map(lambda p: str(p) == "False")]
     out = ["## Comparison with the paper's tables\n"]
-    out.append(wrap(
+    out.append(
         f"{len(compared)} cells compared with config/paper_values.yaml by the principle config/tolerances.yaml "
         f"states for each; **{len(deviating)} cells are not reproduced** (kind `deviates`: they fail their "
         f"column's principle; listed below with the reason); {len(not_compared)} cells are shown but not "
         "comparable (Matlab seconds).  Deviating and not-compared cells stay inside a regression band around "
         "the committed full run (config/regression_bands.yaml), and every cost stays above the straight-line "
         f"bound of its leg.  **{len(failed)} cells fail** (`snakemake check` fails on these).  Reasons are "
-        "numbered ([R1], ...) and listed below each table."
-    ) + "\n")
+        "numbered ([R1], ...) and listed below each table.\n"
+    )
     refs, texts = numbered_reasons(cells["reason"])
     cells = cells.assign(reason=refs)
     if len(failed):

@@ -377,7 +377,7 @@ def test_identities_are_reported_not_counted(tmp_path) -> None:
     text = reporting.claims_section(frame_)
     assert "**1 results:** ✅ holds: 0, ❌ does not hold: 1" in text
     assert "**1 identities** of the model, not counted as results (their numerical check of the code: does not hold: 1)" in text
-    assert "“quote” (Sec. X)" in text and "code check: does not hold" in text
+    assert "the paper says “quote”" in text and "| Sec. X |" in text and "code check: does not hold" in text
 
 
 def test_every_paper_claim_is_evaluable_on_a_complete_dataset() -> None:
