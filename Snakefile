@@ -9,6 +9,7 @@
 # workflow/scripts/, all computation in the `arhc` package.
 
 
+import logging
 import os
 
 from snakemake.utils import min_version, validate
@@ -32,14 +33,28 @@ _search_path = "PYTHONPATH"
 os.environ[_search_path] = os.pathsep.join(filter(None, [workflow.basedir, os.environ.get(_search_path)]))
 
 
+# Console: an estimate of the time left under each "N of M steps done" line (arhc/progress.py).
+from arhc.progress import TimeLeft
+
+_snakemake_logger = logging.getLogger("snakemake.logging")
+if not any(isinstance(handler, TimeLeft) for handler in _snakemake_logger.handlers):
+    _snakemake_logger.addHandler(TimeLeft())
+
+
 # Every output goes below `output_dir`; inputs from the repository (code, paper values) are
 # named by absolute path (`repo()` in common.smk).
 workdir: os.path.join(workflow.basedir, config["output_dir"])
 
 
+# Front page of `snakemake --report report/report.html`: generated from the results by rule
+# report_description (report.smk), so the HTML report carries the claims and the tables beside the paper.
+report: os.path.join(config["output_dir"], "report/workflow.rst")
+
+
 include: "workflow/rules/common.smk"
 include: "workflow/rules/simulate.smk"
 include: "workflow/rules/aggregate.smk"
+include: "workflow/rules/keep.smk"
 include: "workflow/rules/tables.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/check.smk"

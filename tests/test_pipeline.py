@@ -171,7 +171,7 @@ def test_every_reading_has_jobs_and_one_reading_seed_reruns_alone() -> None:
     config = full_config()
     run = snakemake("--dry-run", "--forceall", "readings")
     assert run.returncode == 0, run.stderr
-    planned = set(re.findall(r"results/readings/([a-z0-9-]+)/", run.stdout))
+    planned = set(re.findall(r"results/readings/([a-z0-9-]+)/", run.stdout)) - {"report"}  # the section, not a reading
     alternatives = {name for spec in config["readings"]["quantities"].values() for name in spec["alternatives"]}
     assert planned == alternatives
     one = snakemake("--dry-run", "--forceall", "results/readings/range-gauss5/nav-info/Adapt2/seed0003.json")
@@ -179,3 +179,16 @@ def test_every_reading_has_jobs_and_one_reading_seed_reruns_alone() -> None:
     assert job_counts(one.stdout) == {"simulate_reading": 1}
     outputs = re.search(r"rule simulate_reading:.*?output: ([^\n]+)", one.stdout, re.S).group(1).split(", ")
     assert outputs == [f"results/readings/range-gauss5/nav-info/Adapt2/seed000{k}.json" for k in range(10)]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("target", ["report/figures/fig06.png", "report/figures/fig05.png", "report/index.md"])
+def test_a_fresh_clone_rebuilds_without_simulating(tmp_path: Path, target: str) -> None:
+    """On a fresh clone (no results/, no metadata, checkout mtimes) a product is re-drawn from report/data/."""
+    clone = tmp_path / "clone"
+    subprocess.run(["git", "clone", "--quiet", str(ROOT), str(clone)], check=True, timeout=120)
+    command = [SNAKEMAKE, "--directory", str(clone), "--snakefile", str(clone / "Snakefile"), "--dry-run", target]
+    run = subprocess.run(command, capture_output=True, text=True, timeout=300, cwd=clone)
+    assert run.returncode == 0, run.stdout + run.stderr
+    planned = job_counts(run.stdout) if "Job stats:" in run.stdout else {}
+    assert not {"simulate", "trace", "aggregate"} & set(planned), planned

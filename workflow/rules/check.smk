@@ -12,14 +12,21 @@ rule compare:
         batch_runs=[batch for _, batch in RERUNS],
         code=code("tolerance", "aggregate"),
     output:
-        cells="results/compare/cells.csv",
-        reruns="results/compare/reruns.csv",
+        cells=report(
+            "report/data/compare/cells.csv",
+            caption="../report/cells.rst",
+            category="Comparison",
+            labels={"file": "every table cell against the paper"},
+        ),
+        reruns="report/data/compare/reruns.csv",
     log:
         "logs/compare.log",
     benchmark:
         "results/benchmarks/compare.tsv"
     conda:
         CONDA_ENV
+    message:
+        "table cells against the paper, re-runs against batch runs -> {output.cells}"
     script:
         "../scripts/compare.py"
 
@@ -30,11 +37,16 @@ rule claims:
         legs=aggregate_files(SCENARIOS),
         fig04="results/fig04.csv",
         paper=repo(config["paper_values"]),
-        traces=[path for scenario in SCENARIOS for path in trace_files(scenario)],
-        trace_results=[path for scenario in SCENARIOS for path in trace_files(scenario, TRACE_RESULT)],
+        traces=[path for scenario in SCENARIOS for path in trace_files(scenario, KEPT_TRACE)],
+        trace_results=[path for scenario in SCENARIOS for path in trace_files(scenario, KEPT_TRACE_RESULT)],
         code=code("claims", "aggregate", "results", "sensors", "dynamics", "bot"),
     output:
-        report("results/claims.csv", caption="../report/claims.rst", category="Claims"),
+        report(
+            "report/data/claims.csv",
+            caption="../report/claims.rst",
+            category="Claims",
+            labels={"file": "every claim and test"},
+        ),
     log:
         "logs/claims.log",
     benchmark:
@@ -44,6 +56,8 @@ rule claims:
     params:
         bootstrap=config["bootstrap"],
         thresholds=config["claims"],
+    message:
+        "claims of the paper on the regenerated data -> {output}"
     script:
         "../scripts/claims.py"
 
@@ -51,8 +65,8 @@ rule claims:
 rule check:
     """Target: fail, naming each cell, if a table cell is outside its tolerance or a re-run differs."""
     input:
-        cells="results/compare/cells.csv",
-        reruns="results/compare/reruns.csv",
+        cells="report/data/compare/cells.csv",
+        reruns="report/data/compare/reruns.csv",
         code=code("tolerance"),
     output:
         "results/check.txt",

@@ -39,13 +39,13 @@ use rule simulate_reading as simulate_reading_traced with:
 
 
 rule aggregate_reading:
-    """Tidy per-leg frame of one reading's scenario (committed with the report, as the main grid's)."""
+    """Tidy per-leg frame of one reading's scenario (its copy in report/data/ is committed, as the main grid's)."""
     input:
         runs=lambda wildcards: reading_runs(wildcards.reading, wildcards.scenario),
         code=code("aggregate"),
     output:
-        legs="report/data/readings/{reading}/{scenario}/legs.csv",
-        params="report/data/readings/{reading}/{scenario}/params.json",
+        legs="results/aggregate/readings/{reading}/{scenario}/legs.csv",
+        params="results/aggregate/readings/{reading}/{scenario}/params.json",
     log:
         "logs/readings/{reading}/aggregate-{scenario}.log",
     benchmark:
@@ -68,8 +68,8 @@ rule reading_claims:
         fig04="results/fig04.csv",
         paper=repo(config["paper_values"]),
         tolerances=repo(config["tolerances"]),
-        traces=[path for scenario in SCENARIOS for path in trace_files(scenario)],
-        trace_results=[path for scenario in SCENARIOS for path in trace_files(scenario, TRACE_RESULT)],
+        traces=[path for scenario in SCENARIOS for path in trace_files(scenario, KEPT_TRACE)],
+        trace_results=[path for scenario in SCENARIOS for path in trace_files(scenario, KEPT_TRACE_RESULT)],
         code=code("readings", "claims", "aggregate", "tolerance"),
     output:
         verdicts="results/readings/{reading}/verdicts.csv",
@@ -93,15 +93,15 @@ rule readings_report:
     input:
         verdicts=expand("results/readings/{reading}/verdicts.csv", reading=READINGS),
         cells=expand("results/readings/{reading}/cells.csv", reading=READINGS),
-        claims="results/claims.csv",
+        claims="report/data/claims.csv",
         tables=expand("report/tables/{table}.csv", table=[t for t in readings_module.JUDGED_TABLES if t in TABLES]),
         tolerances=repo(config["tolerances"]),
         paper=repo(config["paper_values"]),
         code=code("readings"),
     output:
-        md="report/readings.md",
-        verdicts="report/data/readings/verdicts.csv",
-        cells="report/data/readings/cells.csv",
+        md="results/readings/report/readings.md",
+        verdicts="results/readings/report/verdicts.csv",
+        cells="results/readings/report/cells.csv",
     log:
         "logs/readings/report.log",
     conda:
@@ -111,6 +111,44 @@ rule readings_report:
         readings=list(READINGS),
     script:
         "../scripts/readings_report.py"
+
+
+rule keep_reading_aggregate:
+    """Committed copy of one reading's aggregate (a copy: up to date on a fresh clone, see keep.smk)."""
+    input:
+        "results/aggregate/readings/{reading}/{scenario}/{name}",
+    output:
+        "report/data/readings/{reading}/{scenario}/{name}",
+    log:
+        "logs/keep/readings/{reading}/{scenario}/{name}.log",
+    wildcard_constraints:
+        name=r"legs\.csv|params\.json",
+    conda:
+        CONDA_ENV
+    message:
+        "keep {output}"
+    shell:
+        "cp {input} {output} 2> {log}"
+
+
+rule keep_readings_report:
+    """Committed copies of the readings' section and its data (see keep.smk)."""
+    input:
+        md="results/readings/report/readings.md",
+        verdicts="results/readings/report/verdicts.csv",
+        cells="results/readings/report/cells.csv",
+    output:
+        md="report/readings.md",
+        verdicts="report/data/readings/verdicts.csv",
+        cells="report/data/readings/cells.csv",
+    log:
+        "logs/keep/readings/report.log",
+    conda:
+        CONDA_ENV
+    message:
+        "keep {output}"
+    shell:
+        "(cp {input.md} {output.md} && cp {input.verdicts} {output.verdicts} && cp {input.cells} {output.cells}) 2> {log}"
 
 
 rule readings:

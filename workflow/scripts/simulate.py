@@ -1,17 +1,25 @@
-"""Simulate one block of seeds of one (scenario, setting); one result JSON (and trace) per seed."""
+"""Simulate one block of seeds of one (scenario, setting); one result JSON (and trace) per seed.
+
+Each seed's line goes to the job's log and, as a short progress line, to Snakemake's console
+(the process's original stderr), so a block of 10 seeds is not minutes of silence.
+"""
 
 import sys
+import time
 
 from arhc.missions import run_scenario
 from arhc.outputs import OutputSet, json_writer, npz_writer
 
+console = sys.__stderr__
 sys.stderr = sys.stdout = open(snakemake.log[0], "w", buffering=1)
 
 scenario, setting = snakemake.wildcards.scenario, snakemake.wildcards.setting
 params = dict(snakemake.params.overrides)
+seeds, start = snakemake.params.seeds, time.monotonic()
 runs = list(snakemake.output.get("runs", snakemake.output))
 traces = list(snakemake.output.get("traces", [None] * len(runs)))
-for seed, out, trace in zip(snakemake.params.seeds, runs, traces, strict=True):
+label = " ".join(filter(None, [snakemake.wildcards.get("reading"), scenario, setting]))
+for done, (seed, out, trace) in enumerate(zip(seeds, runs, traces, strict=True), start=1):
     files = {"result": out} if trace is None else {"trace": trace, "result": out}
     outputs = OutputSet(files)  # checked before the run
     run = run_scenario(scenario, setting, seed, params, record=trace is not None)
@@ -19,4 +27,6 @@ for seed, out, trace in zip(snakemake.params.seeds, runs, traces, strict=True):
     if trace is not None:
         writers = {"trace": npz_writer(run.trace), **writers}
     outputs.commit(writers)
-    print(f"{scenario} {setting} seed {seed}: wall {run.result['wall_s']:.2f} s -> {out}")
+    print(f"{label} seed {seed}: wall {run.result['wall_s']:.2f} s -> {out}")
+    left = (time.monotonic() - start) / done * (len(seeds) - done)
+    print(f"    {label} seed {seed} done ({done}/{len(seeds)} of the block, ~{left:.0f} s left in it)", file=console, flush=True)
