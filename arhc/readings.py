@@ -25,7 +25,7 @@ from typing import Any
 import pandas as pd
 
 from arhc import claims
-from arhc.aggregate import _BUILDERS, Bootstrap, _paper_table, format_number
+from arhc.aggregate import _BUILDERS, COMPUTE_MEASURES, Bootstrap, _paper_table, format_number
 from arhc.manifest import TABLES
 from arhc.tolerance import Tolerance, cell_name
 
@@ -108,20 +108,25 @@ def table_cells(
 
 
 def judge_cells(cells: pd.DataFrame, tolerances: Mapping[str, Tolerance]) -> pd.DataFrame:
-    """Each deviating cell judged by the principle it fails; the paper's mean is over 100 runs."""
+    """Each deviating cell judged by the principle it fails (the paper's mean is over 100 runs),
+    and Table 2's compute ratios Long / Short on every measure (``section`` "compute", unjudged)."""
     rows = []
     for cell in cells.to_dict("records"):
         name = cell_name(cell["table"], cell["row"], cell["column"])
         tol = tolerances.get(name)
-        if tol is None or tol.principle is None:
-            continue
-        within = tol.principle.within({**cell, "n_paper": PAPER_RUNS})
-        rows.append({"cell": name, "value": cell["value"], "ci_low": cell["ci_low"], "ci_high": cell["ci_high"],
-                     "n": cell["n"], "paper": cell["paper"], "principle": _principle(tol.principle), "within": within})
+        shown = {"cell": name, "value": cell["value"], "ci_low": cell["ci_low"], "ci_high": cell["ci_high"],
+                 "n": cell["n"], "paper": cell["paper"]}
+        if name in COMPUTE_CELLS:
+            rows.append({**shown, "section": "compute", "principle": "", "within": None})
+        if tol is not None and tol.principle is not None:
+            within = tol.principle.within({**cell, "n_paper": PAPER_RUNS})
+            rows.append({**shown, "section": "deviating", "principle": _principle(tol.principle), "within": within})
     return pd.DataFrame(rows, columns=CELL_JUDGEMENT)
 
 
-CELL_JUDGEMENT = ["cell", "value", "ci_low", "ci_high", "n", "paper", "principle", "within"]
+CELL_JUDGEMENT = ["cell", "section", "value", "ci_low", "ci_high", "n", "paper", "principle", "within"]
+#: Table 2's Long / Short compute ratios, in CPU seconds and in each work count (docs/design.md#compute-counted).
+COMPUTE_CELLS = tuple(f"table2.Long.{prefix}_{leg}_ratio" for prefix in COMPUTE_MEASURES for leg in ("there", "back"))
 
 
 def _principle(tol: Tolerance) -> str:
@@ -185,16 +190,20 @@ def judged_once_more(full: pd.DataFrame, verdicts: pd.DataFrame) -> pd.DataFrame
     """Each result claim: holds under every reading, under some, or under none.
 
     ``full`` is the main grid's claims (100 seeds); ``verdicts`` the paired (claim, reading)
-    rows.  "Every reading" means the full default and each alternative.
+    rows.  The readings are the default, judged on the full grid, and every alternative that
+    changes the verdict on its seeds; an alternative that leaves it as it is on the same seeds
+    (e.g. one of another scenario, whose data are the default's) keeps the full grid's verdict,
+    so fewer seeds alone never make a claim "hold under some".
     """
     results = full[(full["level"] == "claim") & (full["kind"] == claims.RESULT)].set_index("claim")["verdict"]
     rows = []
     for claim, verdict in results.items():
-        under = [verdict, *verdicts.loc[verdicts["claim"] == claim, "reading"]]
+        mine = verdicts[verdicts["claim"] == claim]
+        under = [verdict, *mine.loc[mine["default"] != mine["reading"], "reading"]]
         holds = sum(v == claims.HOLDS for v in under)
         category = "every" if holds == len(under) else "some" if holds else "none"
-        rows.append({"claim": claim, "holds_under": category, "holds": holds, "readings": len(under)})
-    return pd.DataFrame(rows, columns=["claim", "holds_under", "holds", "readings"])
+        rows.append({"claim": claim, "holds_under": category, "holds": holds, "verdicts": len(under)})
+    return pd.DataFrame(rows, columns=["claim", "holds_under", "holds", "verdicts"])
 
 
 # -- report ----------------------------------------------------------------------------------
@@ -207,6 +216,7 @@ def markdown(
 ) -> str:
     """The report's Readings section: the quantities, claims under each reading, deviating cells."""
     names = list(readings)
+    cells = cells.assign(within=cells["within"].map(lambda v: v is True or str(v) == "True"))  # as read back from CSV
     out = ["# Readings: what the paper leaves unstated", "",
            "Each quantity below is not stated in the paper.  The main grid uses its default; every alternative "
            "ran on the seeds shown, paired seed by seed with the main grid, and each verdict is computed on those "
@@ -242,6 +252,28 @@ def markdown(
 
     out += ["## The paper's claims judged once more", "", judged_once_more_markdown(full_claims, verdicts, readings), ""]
 
+    compute = cells[cells["section"] == "compute"]
+    if not compute.empty:
+        out += ["## Compute, Long / Short, by measure", "",
+                "Table 2's ratio of mean compute per leg, Long over Short, with its 95 % paired bootstrap CI: in planner "
+                "CPU seconds (`comp`), cost-function evaluations (`evals`) and stage-evaluations (`stage_evals`, "
+                "evaluations x stages: the work of the paper's interpreted cost loop, the measure that corresponds to "
+                "its Matlab seconds, docs/design.md#compute-counted).  `full` is the main grid (analytic gradients); "
+                "a reading's entry is *reading (default on the same seeds)*.", ""]
+        present = [n for n in names if n in set(compute["paired_with"])]
+        header = ["measure, leg", "paper", "full", *present]
+        out += ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+        for cell, group in compute.groupby("cell", sort=False):
+            full_row = group[group["reading"] == "full"]
+            row = [cell.split(".")[-1].removesuffix("_ratio"), format_number(group["paper"].iloc[0]),
+                   _with_ci(full_row.iloc[0]) if len(full_row) else ""]
+            for name in present:
+                mine = group[(group["paired_with"] == name) & (group["reading"] == name)]
+                paired = group[(group["paired_with"] == name) & (group["reading"] == DEFAULT)]
+                row.append(f"{_with_ci(mine.iloc[0])} ({_with_ci(paired.iloc[0])})" if len(mine) and len(paired) else "")
+            out.append("| " + " | ".join(row) + " |")
+        out.append("")
+    cells = cells[cells["section"] == "deviating"]
     out += ["## Deviating cells of Tables 2, 4 and 6 under each reading", "",
             "Each cell our full run does not reproduce, judged by the principle it fails (config/tolerances.yaml), "
             "with the paper's mean counted as one of 100 runs.  `full` is the main grid; a reading's entry is "
@@ -282,14 +314,19 @@ def judged_once_more_markdown(full_claims: pd.DataFrame, verdicts: pd.DataFrame,
     results = once_more.index
     counts = once_more["holds_under"].value_counts()
     n_robust = int((robust.reindex(results) == "robust").sum())
-    out = [f"Of {len(results)} result claims, {counts.get('every', 0)} hold under every reading (the full grid and each "
-           f"alternative on its seeds), {counts.get('some', 0)} under some and {counts.get('none', 0)} under none; "
+    out = [f"Of {len(results)} result claims, {counts.get('every', 0)} hold under every reading (the full grid, and each "
+           f"alternative that changes the verdict on its paired seeds), {counts.get('some', 0)} under some and "
+           f"{counts.get('none', 0)} under none; "
            f"{n_robust} keep their verdict under every alternative (robust), {len(results) - n_robust} do not.", ""]
     for category, title in (("every", "Hold under every reading"), ("some", "Hold under some readings"), ("none", "Hold under no reading")):
         members = [c for c in results if once_more.loc[c, "holds_under"] == category]
         if members:
             out.append(f"- **{title}**: " + ", ".join(f"`{c}`" for c in members))
     return "\n".join(out)
+
+
+def _with_ci(cell: Mapping[str, Any]) -> str:
+    return f"{format_number(cell['value'])} [{format_number(cell['ci_low'])}, {format_number(cell['ci_high'])}]"
 
 
 def _judged(cell: Mapping[str, Any]) -> str:

@@ -65,9 +65,13 @@ def test_a_claim_is_robust_unless_an_alternative_changes_its_verdict() -> None:
     robust = readings.robustness(verdicts, found).set_index("claim")["robust"]
     assert robust["a"] == "robust"
     assert robust["b"] == "depends on prior, speed"
-    full = pd.DataFrame([{"claim": c, "level": "claim", "kind": claims.RESULT, "verdict": v} for c, v in (("a", claims.HOLDS), ("b", claims.FAILS))])
+    full = pd.DataFrame([{"claim": c, "level": "claim", "kind": claims.RESULT, "verdict": v}
+                         for c, v in (("a", claims.HOLDS), ("b", claims.FAILS), ("c", claims.HOLDS))])
+    # c: fewer seeds make it inconclusive under both, default and reading: no reading changes it
+    verdicts = pd.concat([verdicts, pd.DataFrame([{"claim": "c", "reading_name": "wide", "default": claims.INCONCLUSIVE,
+                                                    "reading": claims.INCONCLUSIVE}])], ignore_index=True)
     once_more = readings.judged_once_more(full, verdicts).set_index("claim")["holds_under"]
-    assert once_more.to_dict() == {"a": "every", "b": "some"}
+    assert once_more.to_dict() == {"a": "every", "b": "some", "c": "every"}
 
 
 def test_mc_error_counts_the_papers_hundred_runs() -> None:
