@@ -754,8 +754,18 @@ class Claim:
         return IDENTITY if self.identity else RESULT
 
 
-def _between(scenario: str) -> Order:
-    return Order(scenario, "comp_s", NAV_LEGS, tuple(p for a in ADAPTIVE for p in (("Short", a), (a, "Long"))))
+def _between(scenario: str, metric: str = "comp_s") -> Order:
+    return Order(scenario, metric, NAV_LEGS, tuple(p for a in ADAPTIVE for p in (("Short", a), (a, "Long"))))
+
+
+#: Measures of compute the compute claims are judged on (claim id suffix -> leg metric, its words):
+#: CPU seconds of this implementation, and its work counted (docs/design.md#compute-counted);
+#: stage-evaluations are the measure that corresponds to the paper's Matlab seconds.
+COMPUTE_MEASURES = {
+    "": ("comp_s", "planner CPU seconds"),
+    "/evaluations": ("evaluations", "cost-function evaluations"),
+    "/stage-evaluations": ("stage_evaluations", "stage-evaluations (evaluations x stages, the paper's measure)"),
+}
 
 
 _BETWEEN_QUOTES = {  # scenario -> (quote, source)
@@ -838,13 +848,15 @@ CLAIMS: tuple[Claim, ...] = (
     ),
     *(
         Claim(
-            f"compute-between-short-and-long/{scenario}",
-            f"{scenario}: the compute of each adaptive setting falls between Short and Long, on both legs.",
+            f"compute-between-short-and-long/{scenario}{suffix}",
+            f"{scenario}: the compute of each adaptive setting falls between Short and Long, on both legs; compute "
+            f"in {words}.",
             quote,
             source,
-            _between(scenario),
+            _between(scenario, metric),
         )
         for scenario, (quote, source) in _BETWEEN_QUOTES.items()
+        for suffix, (metric, words) in COMPUTE_MEASURES.items()
     ),
     Claim(
         "long-cost-below-short",

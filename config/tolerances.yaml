@@ -96,14 +96,41 @@ table2:
     reason: *compute_deviation
   # The same ratio counted in work instead of seconds (arhc.aggregate.COMPUTE_MEASURES): cost
   # evaluations, and stage-evaluations (evaluations x stages), the work of the paper's interpreted
-  # cost loop.  Same principle as the CPU-second ratio, stated before the counts existed.
-  evals_there_ratio: &work_ratio
-    kind: factor
+  # cost loop.  Same principle as the CPU-second ratio, stated before the counts existed; the
+  # cells that fail it (first full run with the counts) are listed as deviating.
+  evals_there_ratio:
+    - &work_ratio
+      kind: factor
+      cells: {Adapt0: 2.0, Adapt1: 2.0, Adapt2: 2.0, Adapt3: 2.0}
+      reason: *compute_regime
+    - kind: deviates
+      principle: {kind: factor, tol: 2.0}
+      cells: [Long]
+      reason: &evaluations_deviation >-
+        Fails the factor-2 principle.  A re-plan's evaluations are mostly its random search,
+        whose size barely grows with the horizon (the paper's size is not stated), so the count
+        per re-plan hardly depends on the number of stages, and Short re-plans most often.  The
+        paper's compute grows with the stages of every evaluation: stage_evals_*_ratio counts that.
+  evals_back_ratio:
+    kind: deviates
+    principle: {kind: factor, tol: 2.0}
+    cells: [Long, Adapt0, Adapt1, Adapt2, Adapt3]
+    reason: *evaluations_deviation
+  stage_evals_there_ratio:
+    - <<: *work_ratio
+      cells: {Long: 2.0, Adapt0: 2.0, Adapt1: 2.0, Adapt2: 2.0}
+    - kind: deviates
+      principle: {kind: factor, tol: 2.0}
+      cells: [Adapt3]
+      reason: >-
+        Fails the factor-2 principle: the paper's Adapt3 outbound compute is barely above Short's,
+        which suggests its horizon stayed near the shortest; ours averages about twice Short's
+        horizon outbound (summary table), so each re-plan evaluates about twice the stages.  The
+        horizon follows the information velocity of eq. 35, whose estimate the paper does not
+        specify (docs/design.md#effective-speed-eq-35).
+  stage_evals_back_ratio:
+    <<: *work_ratio
     cells: {Long: 2.0, Adapt0: 2.0, Adapt1: 2.0, Adapt2: 2.0, Adapt3: 2.0}
-    reason: *compute_regime
-  evals_back_ratio: *work_ratio
-  stage_evals_there_ratio: *work_ratio
-  stage_evals_back_ratio: *work_ratio
 
 table3:
   W_u0: &table3_weights

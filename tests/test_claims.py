@@ -388,7 +388,7 @@ def test_every_paper_claim_is_evaluable_on_a_complete_dataset() -> None:
         for setting in claims.FOREST_SETTINGS:
             for leg in claims.NAV_LEGS:
                 rows += [{"scenario": scenario, "setting": setting, "seed": s, "leg": leg, "cost": rng.normal(5e4, 1e3),
-                          "comp_s": rng.uniform(1, 2), "mean_horizon_s": rng.uniform(1, 5)} for s in range(8)]
+                          "comp_s": rng.uniform(1, 2), "evaluations": rng.integers(100, 200), "stage_evaluations": rng.integers(500, 900), "mean_horizon_s": rng.uniform(1, 5)} for s in range(8)]
     for setting in claims.FOREST_SETTINGS:
         rows += [{"scenario": "exploration", "setting": setting, "seed": s, "leg": "explore", "initial_mean_error_m": 8.0,
                   "final_mean_error_m": rng.uniform(1, 3)} for s in range(8)]
