@@ -278,14 +278,16 @@ def markdown(
             "Each cell our full run does not reproduce, judged by the principle it fails (config/tolerances.yaml), "
             "with the paper's mean counted as one of 100 runs.  `full` is the main grid; a reading's entry is "
             "*reading value (default value on the same seeds)*; ✓ within the principle, ✗ not.  Only the readings "
-            "of a table's scenarios are shown.", ""]
+            "of a table's scenarios are shown.  *Brought within by* lists the readings under which the cell is within "
+            "its principle while the default on the same seeds is not (with fewer seeds the Monte Carlo band is wider, "
+            "so a cell can pass on them without any reading).", ""]
     if cells.empty:
         out.append("No deviating cell in a table these readings affect.\n")
         return "\n".join(out)
     shown_readings = [n for n in names if n in set(cells["paired_with"])]
     for table, table_cells_ in cells.groupby(cells["cell"].str.split(".").str[0], sort=False):
         present = [n for n in shown_readings if n in set(table_cells_["paired_with"])]
-        header = ["cell", "paper", "principle", "full", *present, "within under"]
+        header = ["cell", "paper", "principle", "full", *present, "brought within by"]
         out += [f"### {TABLES[table].heading if table in TABLES else table}", "",
                 "| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
         for cell, group in table_cells_.groupby("cell", sort=False):
@@ -300,7 +302,8 @@ def markdown(
                     row.append("")
                     continue
                 row.append(f"{_judged(mine.iloc[0])} ({_judged(paired.iloc[0]) if len(paired) else ''})")
-                if bool(mine["within"].iloc[0]):
+                # brought within by the reading: not by its fewer seeds (the paired default fails)
+                if bool(mine["within"].iloc[0]) and len(paired) and not bool(paired["within"].iloc[0]):
                     within.append(name)
             out.append("| " + " | ".join(row + [", ".join(within) or "none"]) + " |")
         out.append("")
