@@ -94,13 +94,13 @@ def run(problems: list[PlanningProblem], seed: int) -> dict[tuple[str, str], dic
 
 
 def table(title: str, records: dict[tuple[str, str], dict[str, list[float]]]) -> str:
-    head = f"{'backend':8} {'mode':5} {'n':>3} {'median ms':>9} {'p90 ms':>7} {'target':>6} {'gap med':>8} {'gap p90':>8} {'gap max':>8} {'<=1%':>5} {'fallbk':>6} {'touch':>5}"
+    head = f"{'backend':11} {'mode':5} {'n':>3} {'median ms':>9} {'p90 ms':>7} {'target':>6} {'gap med':>8} {'gap p90':>8} {'gap max':>8} {'<=1%':>5} {'fallbk':>6} {'touch':>5}"
     lines = [title, head, "-" * len(head)]
     for (backend, mode), rec in records.items():
         ms, gap = np.array(rec["ms"]), np.array(rec["gap"])
         target = TARGET_COLD_MS if mode == "cold" else TARGET_WARM_MS
         lines.append(
-            f"{backend:8} {mode:5} {len(ms):3d} {np.median(ms):9.2f} {np.percentile(ms, 90):7.2f} {target:6.1f} "
+            f"{backend:11} {mode:5} {len(ms):3d} {np.median(ms):9.2f} {np.percentile(ms, 90):7.2f} {target:6.1f} "
             f"{np.median(gap):8.2e} {np.percentile(gap, 90):8.2e} {gap.max():8.2e} "
             f"{np.mean(gap <= TARGET_GAP):5.0%} {int(sum(rec['fallback'])):6d} {np.mean(rec['touching']):5.0%}"
         )

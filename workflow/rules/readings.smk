@@ -97,7 +97,7 @@ rule readings_report:
         tables=expand("report/tables/{table}.csv", table=[t for t in readings_module.JUDGED_TABLES if t in TABLES]),
         tolerances=repo(config["tolerances"]),
         paper=repo(config["paper_values"]),
-        code=code("readings"),
+        code=code("readings", "reporting"),
     output:
         md="results/readings/report/readings.md",
         verdicts="results/readings/report/verdicts.csv",

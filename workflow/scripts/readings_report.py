@@ -5,6 +5,7 @@ import sys
 import pandas as pd
 
 from arhc import aggregate, readings, tolerance
+from arhc.reporting import wrap_prose
 from arhc.outputs import write_text
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
@@ -19,4 +20,4 @@ cells = pd.concat([full.assign(reading="full", paired_with=""), *[aggregate.read
 full_claims = aggregate.read_frame(inp.claims)
 aggregate.write_frame(verdicts, snakemake.output.verdicts)
 aggregate.write_frame(cells, snakemake.output.cells)
-write_text(snakemake.output.md, readings.markdown(section, all_readings, verdicts, cells, full_claims))
+write_text(snakemake.output.md, wrap_prose(readings.markdown(section, all_readings, verdicts, cells, full_claims)))
