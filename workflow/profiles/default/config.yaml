@@ -6,4 +6,4 @@ rerun-incomplete: true     # a job interrupted mid-write is re-run (outputs are 
 printshellcmds: false     # every rule runs a script: the shell command would print "None"
 keep-going: false          # stop at the first failing job
 show-failed-logs: true
-quiet: [host]              # no host line per run; progress lines and job lines stay (see README, Console output)
+quiet: [host, rules]       # per job: its finished line, progress and time left; per seed: its line. `--quiet host` shows every job's rule block again (README, Console output)
