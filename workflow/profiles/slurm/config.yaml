@@ -4,7 +4,7 @@ executor: slurm
 jobs: 100                  # jobs queued at once
 scheduler: greedy
 rerun-incomplete: true
-printshellcmds: true
+printshellcmds: false      # every rule runs a script or a one-line cp: the shell command would print "None"
 keep-going: false
 show-failed-logs: true
 latency-wait: 60           # shared file systems may show outputs late
