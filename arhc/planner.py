@@ -436,14 +436,16 @@ def _slsqp_core(
     n = len(initial)
     lo, hi = np.full(n, -float(omega_max)), np.full(n, float(omega_max))
     x = np.clip(np.asarray(initial, dtype=np.float64).reshape(-1), lo, hi)
-    memo: list = [None, None, None]  # the point f and grad f were asked at, f, grad f
+    memo: dict[str, Any] = {"x": None}  # ScalarFunction's: the point, f and grad f there once asked
 
-    def values(u: NDArray[np.float64], index: int) -> Any:
-        if memo[0] is None or not np.array_equal(u, memo[0]):
-            memo[:] = [u.astype(np.float64), None, None]
-        if memo[index] is None:
-            memo[index] = at(memo[0].copy())[index - 1] if index == 1 else np.atleast_1d(at(memo[0].copy())[1])
-        return memo[index]
+    def remembered(u: NDArray[np.float64], key: str) -> Any:
+        if memo["x"] is None or not np.array_equal(u, memo["x"]):
+            memo.clear()
+            memo["x"] = u.astype(np.float64)
+        if key not in memo:
+            values = at(memo["x"].copy())
+            memo[key] = values[0] if key == "f" else np.atleast_1d(values[1])
+        return memo[key]
 
     m = len(np.atleast_1d(at(x)[2])) if constrained else 0
     state = {"acc": tolerance, "alpha": 0.0, "f0": 0.0, "gs": 0.0, "h1": 0.0, "h2": 0.0, "h3": 0.0, "h4": 0.0,
@@ -452,8 +454,7 @@ def _slsqp_core(
     indices = np.zeros(max(m + 2 * n + 2, 1), dtype=np.int32)
     size = n * (n + 1) // 2 + 3 * m * n + 9 * m + 8 * n * n + 35 * n + 28 + (0 if m else 2 * n * (n + 1))
     buffer = np.zeros(max(size, 1), dtype=np.float64)
-    values(x, 1), values(x, 2)  # ScalarFunction evaluates both at construction
-    f, gradient = values(x, 1), values(x, 2)
+    f, gradient = remembered(x, "f"), remembered(x, "grad")  # as ScalarFunction's construction
     multipliers = np.zeros(max(1, m + 2 * n + 2), dtype=np.float64)
     jacobian = np.zeros((max(1, m), n), dtype=np.float64, order="F")
     constraints = np.zeros(max(1, m), dtype=np.float64)
@@ -463,11 +464,11 @@ def _slsqp_core(
     while True:
         slsqp(state, f, gradient, jacobian, constraints, x, multipliers, lo, hi, buffer, indices)
         if state["mode"] == 1:  # f and g at the new x
-            f = values(x, 1)
+            f = remembered(x, "f")
             if m:
                 constraints[:m] = np.atleast_1d(at(x)[2]).ravel()
         if state["mode"] == -1:  # their derivatives
-            gradient = values(x, 2)
+            gradient = remembered(x, "grad")
             if m:
                 jacobian[:m] = np.atleast_2d(at(x)[3])
         if abs(state["mode"]) != 1:
