@@ -7,8 +7,9 @@ Runs each (scenario, setting, seed) once untimed (warm-up: imports, numba cache,
 then all of them under one ``cProfile.Profile``, and prints the top functions by ``tottime``
 and by ``cumtime`` and a breakdown by component, as fractions of the profiled time:
 
-* planner: scipy's SLSQP wrapper (Python), the SLSQP core (compiled), our objective and
-  constraint callbacks (Python), the numba cost kernels, the random search (candidates,
+* planner: the Python driver of SLSQP (ours, ``planner._slsqp_core``, or scipy's wrapper for
+  the ``slsqp-scipy`` / ``slsqp-fd`` backends), the SLSQP core (compiled), our memoised cost
+  form (Python), the numba cost kernels, the random search (candidates,
   batch kernel, distinct starts), the rest of ``plan`` and the problem construction;
 * SLAM predict / update (vision epoch: camera, update, information-velocity estimate);
 * the per-step loop (truth, IMU, clearance, flown costs);
@@ -63,11 +64,10 @@ def breakdown(stats: pstats.Stats) -> list[tuple[str, float]]:
     kernels = {name: cum(module.__name__.replace(".", "/") + ".py", name) for module, names in KERNELS.items() for name in names}
     plan = cum("arhc/planner.py", "plan")
     replan = cum("arhc/simulation.py", "_replan")
-    minimize = cum("scipy/optimize/_minimize.py", "minimize")
-    core = tot("scipy/optimize/_slsqp_py.py", "slsqp") + sum(
-        v[2] for k, v in raw.items() if k[0] == "~" and "slsqp" in k[2] and "minimize" not in k[2]
-    )
-    callbacks = sum(v[3] for k, v in raw.items() if _matches(k, "arhc/planner.py", "<lambda>"))
+    # the optimiser: our driver of SLSQP's compiled step (backend slsqp) or scipy's minimize (slsqp-scipy, -fd)
+    driver = cum("arhc/planner.py", "_slsqp_core") + cum("scipy/optimize/_minimize.py", "minimize")
+    core = sum(v[2] for k, v in raw.items() if k[0] == "~" and "slsqp" in k[2] and "minimize" not in k[2])
+    callbacks = cum("arhc/planner.py", "at")  # the memoised cost form every driver calls
     # kernel time under the callbacks: through linearise / evaluate / safety_constraints called by at / constraints
     under = 0.0
     for via in ("linearise", "evaluate", "safety_constraints"):
@@ -90,7 +90,7 @@ def breakdown(stats: pstats.Stats) -> list[tuple[str, float]]:
     fly = cum("arhc/simulation.py", "fly_leg")
     flown_info = edge(("arhc/simulation.py", "information_cost"), ("arhc/simulation.py", "fly_leg"))
     rows = [
-        ("planner: scipy SLSQP wrapper (Python)", minimize - callbacks - core),
+        ("planner: SLSQP driver, Python (ours, or scipy's wrapper)", driver - callbacks - core),
         ("planner: SLSQP core (compiled)", core),
         ("planner: our callbacks, Python part", callbacks - under),
         ("planner: numba kernels under the callbacks", under),
@@ -98,7 +98,7 @@ def breakdown(stats: pstats.Stats) -> list[tuple[str, float]]:
         ("planner: random search, candidate generation", search_generation),
         ("planner: random search, batch kernel", kernels["_batch_kernel"]),
         ("planner: random search, distinct starts", search_starts),
-        ("planner: rest of plan()", plan - minimize - search_generation - search_batch - search_starts - other_kernels),
+        ("planner: rest of plan()", plan - driver - search_generation - search_batch - search_starts - other_kernels),
         ("planner: problem construction (_replan - plan)", replan - plan),
         ("SLAM predict (kernel %.0f%%)" % (100 * kernels["_vehicle_transform"] / max(predict, 1e-12)), predict),
         ("SLAM update", update),
