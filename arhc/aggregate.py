@@ -390,18 +390,26 @@ def format_number(x: Any) -> str:
     return f"{x:.3g}"
 
 
+def format_interval(low: Any, high: Any) -> str:
+    """``[low, high]`` in :func:`format_number`'s style; empty when there is no interval (NaN, None)."""
+    return "" if pd.isna(low) else f"[{format_number(low)}, {format_number(high)}]"
+
+
 def cells_markdown(cells: pd.DataFrame) -> str:
     """Markdown with one line per cell and one quantity per column: ours, its CI, median, the paper's."""
     lines = ["| row | column | ours (mean) | 95 % CI of the mean | median | paper |", "|---|---|---:|---:|---:|---:|"]
     for cell in cells.to_dict("records"):
-        ci = "" if pd.isna(cell.get("ci_low")) else f"[{format_number(cell['ci_low'])}, {format_number(cell['ci_high'])}]"
+        ci = format_interval(cell.get("ci_low"), cell.get("ci_high"))
         median = "" if pd.isna(cell.get("median")) else format_number(cell["median"])
         lines.append(f"| {cell['row']} | {cell['column']} | {format_number(cell['value'])} | {ci} | {median} | "
                      f"{format_number(cell['paper'])} |")
     return "\n".join(lines) + "\n"
 
 
-SUMMARY_METRICS = ("cost", "comp_s", "evaluations", "stage_evaluations", "replans", "fallback_rate", "mean_horizon_s", "min_clearance_m", "sim_time_s", "info_cost")
+SUMMARY_METRICS = (
+    "cost", "comp_s", "evaluations", "stage_evaluations", "replans", "fallback_rate", "mean_horizon_s", "min_clearance_m",
+    "sim_time_s", "info_cost",
+)  # fmt: skip
 
 
 def summary_markdown(summary: pd.DataFrame) -> str:

@@ -75,6 +75,15 @@ class TracedRun:
     params: Mapping[str, Any] = field(default_factory=dict)
 
 
+def load_traced_runs(traces: Iterable[tuple[str | Path, str | Path]]) -> list[TracedRun]:
+    """Traced runs from ``(trace.npz, result.json)`` pairs, each file checked (``arhc.results``)."""
+    runs = []
+    for npz, result_json in traces:
+        result = load_run(result_json)
+        runs.append(TracedRun(result["scenario"], result["setting"], int(result["seed"]), load_trace(npz), result["params"]))
+    return runs
+
+
 @dataclass
 class Evidence:
     """All regenerated data the claims look at."""
@@ -98,10 +107,6 @@ class Evidence:
         The CAP times of Figure 4 come from the example's geometry (``arhc.bot.case_cap_times``).
         """
         frames = [pd.read_csv(path) for path in legs]
-        runs = []
-        for npz, result_json in traces:
-            result = load_run(result_json)
-            runs.append(TracedRun(result["scenario"], result["setting"], int(result["seed"]), load_trace(npz), result["params"]))
         fig04_frame = cap_times = None
         if fig04 is not None:
             from arhc.bot import case_cap_times
@@ -112,7 +117,7 @@ class Evidence:
             paper=yaml.safe_load(Path(paper).read_text()),
             fig04=fig04_frame,
             cap_times=cap_times,
-            traces=runs,
+            traces=load_traced_runs(traces),
         )
 
     def paired(self, columns: Iterable[tuple[str, str, str, str]]) -> pd.DataFrame | None:
@@ -548,7 +553,7 @@ class TraceLateVsEarly:
         return [
             Test(
                 f"{self.scenario}: mean {self.series} in the last minus the first {fraction:.0%} of the run",
-                np.array(rows) if rows else None,
+                np.array(rows),
                 _mean,
                 Hypothesis(lower=0.0),
             )
@@ -579,7 +584,7 @@ class TraceChange:
             tests.append(
                 Test(
                     f"{self.scenario}: {series.__name__} last minus first epoch, mean over {len(rows)} traced run(s)",
-                    np.array(rows) if rows else None,
+                    np.array(rows),
                     _mean,
                     Hypothesis(lower=0.0) if self.increases else Hypothesis(upper=0.0),
                 )
@@ -603,7 +608,7 @@ class TraceOrder:
             tests.append(
                 Test(
                     f"{self.scenario}: {self.quantity.__name__} {a} < {b} (mean difference over {len(seeds)} traced seed(s))",
-                    np.array([[values[a, seed], values[b, seed]] for seed in seeds]) if seeds else None,
+                    np.array([[values[a, seed], values[b, seed]] for seed in seeds]),
                     _difference_of_means,
                     Hypothesis(upper=0.0),
                 )
@@ -624,7 +629,7 @@ class TraceNegative:
         return [
             Test(
                 f"{self.scenario}: {self.quantity.__name__}, mean over {len(rows)} of {len(values)} traced run(s)",
-                np.array(rows) if rows else None,
+                np.array(rows),
                 _mean,
                 Hypothesis(upper=0.0),
             )

@@ -15,10 +15,11 @@ from typing import Any
 
 import pandas as pd
 
-from arhc.aggregate import format_number
+from arhc.aggregate import format_interval, format_number
 from arhc.claims import FAILS, HOLDS, IDENTITY, INCONCLUSIVE, NOT_EVALUATED, RESULT
 from arhc.manifest import TABLES
 from arhc.outputs import write_text
+from arhc.reporting import numbered_reasons
 
 VERDICT_TEXT = {HOLDS: "holds", FAILS: "does not hold", INCONCLUSIVE: "inconclusive", NOT_EVALUATED: "not evaluated", IDENTITY: "identity"}
 _RST_SPECIAL = re.compile(r"([\\*`_|])")
@@ -79,20 +80,15 @@ def claims_section(claims: pd.DataFrame) -> str:
     )
 
 
-def _interval(low: Any, high: Any) -> str:
-    return "" if pd.isna(low) else f"[{format_number(low)}, {format_number(high)}]"
-
-
 def deviations_section(cells: pd.DataFrame, reruns: pd.DataFrame) -> str:
     """Counts of the comparison, the failing cells, the cells that do not reproduce the paper (reasons
     numbered below the table, as many cells share one) and the re-run check."""
     failed = cells[cells["passed"].map(lambda p: str(p) == "False")]
     deviating = cells[cells["kind"] == "deviates"]
-    reasons = list(dict.fromkeys(deviating["reason"].fillna("").astype(str)))
+    refs, reasons = numbered_reasons(deviating["reason"])
     rows = [
-        [f"``{row['cell']}``", text(row["ours"]), _interval(row["ci_low"], row["ci_high"]), text(row["paper"]),
-         f"[R{reasons.index(str(row['reason']) if pd.notna(row['reason']) else '') + 1}]"]
-        for row in deviating.to_dict("records")
+        [f"``{row['cell']}``", text(row["ours"]), format_interval(row["ci_low"], row["ci_high"]), text(row["paper"]), ref]
+        for row, ref in zip(deviating.to_dict("records"), refs, strict=True)
     ]
     identical = reruns["identical"].map(lambda v: str(v) == "True")
     out = [
@@ -122,7 +118,7 @@ def tables_section(tables: Sequence[str | Path]) -> str:
     for path in map(Path, tables):
         frame = pd.read_csv(path)
         rows = [
-            [text(r["row"]), text(r["column"]), text(r["value"]), _interval(r.get("ci_low"), r.get("ci_high")),
+            [text(r["row"]), text(r["column"]), text(r["value"]), format_interval(r.get("ci_low"), r.get("ci_high")),
              text(r.get("median")), text(r["paper"])]
             for r in frame.to_dict("records")
         ]

@@ -25,7 +25,7 @@ from typing import Any
 import pandas as pd
 
 from arhc import claims
-from arhc.aggregate import _BUILDERS, COMPUTE_MEASURES, Bootstrap, _paper_table, format_number
+from arhc.aggregate import _BUILDERS, COMPUTE_MEASURES, Bootstrap, _paper_table, format_interval, format_number
 from arhc.manifest import TABLES
 from arhc.tolerance import Tolerance, cell_name
 
@@ -230,7 +230,6 @@ def markdown(
         out.append("")
 
     robust = robustness(verdicts, readings).set_index("claim")
-    once_more = judged_once_more(full_claims, verdicts).set_index("claim")
     out += ["## Claims under every reading", "",
             "Verdicts: **H** holds, **F** does not hold, **?** inconclusive, **-** not evaluated, **id** identity.  "
             "`full` is the main grid (100 seeds); each reading column shows *default → reading* on that reading's seeds "
@@ -268,9 +267,8 @@ def markdown(
             row = [cell.split(".")[-1].removesuffix("_ratio"), format_number(group["paper"].iloc[0]),
                    _with_ci(full_row.iloc[0]) if len(full_row) else ""]
             for name in present:
-                mine = group[(group["paired_with"] == name) & (group["reading"] == name)]
-                paired = group[(group["paired_with"] == name) & (group["reading"] == DEFAULT)]
-                row.append(f"{_with_ci(mine.iloc[0])} ({_with_ci(paired.iloc[0])})" if len(mine) and len(paired) else "")
+                mine, paired = _paired(group, name)
+                row.append(f"{_with_ci(mine)} ({_with_ci(paired)})" if mine is not None and paired is not None else "")
             out.append("| " + " | ".join(row) + " |")
         out.append("")
     cells = cells[cells["section"] == "deviating"]
@@ -296,14 +294,13 @@ def markdown(
                    _judged(full.iloc[0]) if len(full) else ""]
             within = []
             for name in present:
-                mine = group[(group["paired_with"] == name) & (group["reading"] == name)]
-                paired = group[(group["paired_with"] == name) & (group["reading"] == DEFAULT)]
-                if mine.empty:
+                mine, paired = _paired(group, name)
+                if mine is None:
                     row.append("")
                     continue
-                row.append(f"{_judged(mine.iloc[0])} ({_judged(paired.iloc[0]) if len(paired) else ''})")
+                row.append(f"{_judged(mine)} ({_judged(paired) if paired is not None else ''})")
                 # brought within by the reading: not by its fewer seeds (the paired default fails)
-                if bool(mine["within"].iloc[0]) and len(paired) and not bool(paired["within"].iloc[0]):
+                if mine["within"] and paired is not None and not paired["within"]:
                     within.append(name)
             out.append("| " + " | ".join(row + [", ".join(within) or "none"]) + " |")
         out.append("")
@@ -328,8 +325,14 @@ def judged_once_more_markdown(full_claims: pd.DataFrame, verdicts: pd.DataFrame,
     return "\n".join(out)
 
 
+def _paired(group: pd.DataFrame, name: str) -> tuple[dict[str, Any] | None, dict[str, Any] | None]:
+    """One cell's row under reading ``name`` and the default's row on the same seeds (``None`` if absent)."""
+    rows = group[group["paired_with"] == name].set_index("reading")
+    return tuple(rows.loc[label].to_dict() if label in rows.index else None for label in (name, DEFAULT))
+
+
 def _with_ci(cell: Mapping[str, Any]) -> str:
-    return f"{format_number(cell['value'])} [{format_number(cell['ci_low'])}, {format_number(cell['ci_high'])}]"
+    return f"{format_number(cell['value'])} {format_interval(cell['ci_low'], cell['ci_high'])}"
 
 
 def _judged(cell: Mapping[str, Any]) -> str:

@@ -23,6 +23,7 @@ from typing import Any
 
 import pandas as pd
 
+from arhc import readings as readings_module
 from arhc.aggregate import format_number
 from arhc.outputs import write_text
 from arhc.claims import FAILS, HOLDS, IDENTITY, INCONCLUSIVE, NOT_EVALUATED, RESULT
@@ -332,8 +333,6 @@ def environment_section(config: Mapping[str, Any], benchmarks: Iterable[str | Pa
 
 def readings_section(verdicts: pd.DataFrame, claims: pd.DataFrame, config: Mapping[str, Any]) -> str:
     """The verdicts once more, under every reading of what the paper leaves unstated (readings.md)."""
-    from arhc import readings as readings_module
-
     found = readings_module.readings_of(config["readings"])
     return (
         "## Readings of what the paper leaves unstated\n\n"

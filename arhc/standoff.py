@@ -274,10 +274,9 @@ def run_standoff(params: StandoffParams, rng: np.random.Generator, record: bool 
     distances = np.array(distances)
     min_standoff = float(distances.min())
     leg = LegResult(
-        name="standoff", cost=float(np.sum(info_costs)), comp_s=schedule.comp_s,
-        evaluations=schedule.evaluations,
-        optimiser_evaluations=schedule.optimiser_evaluations, stage_evaluations=schedule.stage_evaluations, replans=schedule.replans,
-        fallbacks=schedule.fallbacks, reached=True, collisions=0, min_clearance_m=min_standoff, sim_time_s=t,
+        name="standoff", cost=float(np.sum(info_costs)), comp_s=schedule.comp_s, evaluations=schedule.evaluations,
+        optimiser_evaluations=schedule.optimiser_evaluations, stage_evaluations=schedule.stage_evaluations,
+        replans=schedule.replans, fallbacks=schedule.fallbacks, reached=True, collisions=0, min_clearance_m=min_standoff, sim_time_s=t,
         mean_horizon_s=schedule.mean_horizon_s,
     )
     metrics = {

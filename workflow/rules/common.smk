@@ -69,12 +69,14 @@ def block_seeds(block):
     return list(range(first, first + config["batch_size"]))
 
 
-def run_files(scenario):
-    """Result JSON of every (setting, seed) of one scenario."""
+def run_files(scenario, seeds=None, pattern=RUN, **fields):
+    """Result JSON of every (setting, seed) of one scenario: its own seeds by default; with
+    `pattern` (and the pattern's other `fields`, e.g. `reading`) other per-run files."""
+    seeds = scenario_seeds(scenario) if seeds is None else seeds
     return [
-        RUN.format(scenario=scenario, setting=setting, seed=seed_name(seed))
+        pattern.format(scenario=scenario, setting=setting, seed=seed_name(seed), **fields)
         for setting in settings_of(scenario)
-        for seed in scenario_seeds(scenario)
+        for seed in seeds
     ]
 
 
@@ -97,17 +99,22 @@ def aggregate_files(scenarios):
     return [f"report/data/{scenario}/legs.csv" for scenario in scenarios if scenario in SCENARIOS]
 
 
+def _check_seed_blocks(key, first, count):
+    """Seeds `first .. first + count - 1` (config `key`) fill whole simulation jobs."""
+    batch = config["batch_size"]
+    if first % batch or count % batch:
+        raise ValueError(
+            f"config {key}: first ({first}) and count ({count}) must be multiples of "
+            f"batch_size ({batch}); a simulation job runs one block of {batch} consecutive seeds"
+        )
+
+
 def _check_config():
     """Checks the JSON schema cannot express; each error names the offending key."""
-    batch = config["batch_size"]
     for scenario in SCENARIOS:
         key = f"scenarios.{scenario}.seeds" if "seeds" in config["scenarios"][scenario] else "seeds"
         seeds = config["scenarios"][scenario].get("seeds", config["seeds"])
-        if seeds["first"] % batch or seeds["count"] % batch:
-            raise ValueError(
-                f"config {key}: first ({seeds['first']}) and count ({seeds['count']}) must be multiples of "
-                f"batch_size ({batch}); a simulation job runs one block of {batch} consecutive seeds"
-            )
+        _check_seed_blocks(key, seeds["first"], seeds["count"])
         if seeds["first"] + seeds["count"] > 10**SEED_DIGITS:
             raise ValueError(
                 f"config {key}: seeds must stay below {10**SEED_DIGITS} (file names have {SEED_DIGITS} digits)"
@@ -198,9 +205,9 @@ RERUNS = [
 ]
 
 
-def blocks_of(scenario):
-    """Block wildcards (leading seed digits) of one scenario's simulation jobs."""
-    return sorted({seed_name(seed)[:BLOCK_DIGITS] for seed in scenario_seeds(scenario)})
+def seed_blocks(seeds):
+    """Block wildcards (leading seed digits) of the simulation jobs of `seeds`."""
+    return sorted({seed_name(seed)[:BLOCK_DIGITS] for seed in seeds})
 
 
 def benchmark_files():
@@ -209,7 +216,7 @@ def benchmark_files():
         f"results/benchmarks/simulate/{scenario}/{setting}/block{block}.tsv"
         for scenario in SCENARIOS
         for setting in settings_of(scenario)
-        for block in blocks_of(scenario)
+        for block in seed_blocks(scenario_seeds(scenario))
     ]
     trace_benchmark = "results/benchmarks/trace/{scenario}/{setting}/seed{seed}.tsv"
     files += [path for scenario in SCENARIOS for path in trace_files(scenario, trace_benchmark)]
@@ -222,7 +229,7 @@ def benchmark_files():
         for reading in READINGS
         for scenario in READINGS[reading].scenarios
         for setting in settings_of(scenario)
-        for block in reading_blocks(reading)
+        for block in seed_blocks(READINGS[reading].seeds)
     ]
     files += [f"results/benchmarks/readings/{reading}/claims.tsv" for reading in READINGS]
     return files + ["results/benchmarks/compare.tsv", "results/benchmarks/claims.tsv"]
@@ -289,16 +296,7 @@ def reading_overrides(wildcards):
 
 def reading_runs(reading, scenario, pattern=READING_RUN):
     """Result JSON (or, with `pattern`, trace) of every (setting, seed) of one reading's scenario."""
-    seeds = READINGS[reading].seeds
-    return [
-        pattern.format(reading=reading, scenario=scenario, setting=setting, seed=seed_name(seed))
-        for setting in settings_of(scenario)
-        for seed in seeds
-    ]
-
-
-def reading_blocks(reading):
-    return sorted({seed_name(seed)[:BLOCK_DIGITS] for seed in READINGS[reading].seeds})
+    return run_files(scenario, READINGS[reading].seeds, pattern, reading=reading)
 
 
 def reading_aggregates(reading, name="legs.csv"):
@@ -318,12 +316,10 @@ def _check_readings():
     """Readings of configured scenarios, seed blocks as the main grid's, overrides valid."""
     from arhc.missions import resolve_params
 
-    batch = config["batch_size"]
     for name, reading in READINGS.items():
         where = f"config readings.quantities.{reading.quantity}"
         seeds = reading.seeds
-        if seeds[0] % batch or len(seeds) % batch:
-            raise ValueError(f"{where}.seeds: first and count must be multiples of batch_size ({batch})")
+        _check_seed_blocks(f"readings.quantities.{reading.quantity}.seeds", seeds[0], len(seeds))
         for scenario in reading.scenarios:
             if scenario not in SCENARIOS:
                 raise ValueError(f"{where}.scenarios: {scenario!r} is not in `scenarios`")

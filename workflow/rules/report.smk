@@ -36,7 +36,7 @@ rule report_description:
         claims="report/data/claims.csv",
         cells="report/data/compare/cells.csv",
         reruns="report/data/compare/reruns.csv",
-        code=code("htmlreport", "manifest"),
+        code=code("htmlreport", "reporting", "manifest"),
     output:
         "report/workflow.rst",
     log:

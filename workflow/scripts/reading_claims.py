@@ -11,14 +11,13 @@ sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 inp = snakemake.input
 reading = readings.readings_of(snakemake.config["readings"])[snakemake.wildcards.reading]
 evidence = claims.Evidence.load(legs=inp.legs, paper=inp.paper, fig04=inp.fig04, traces=zip(inp.traces, inp.trace_results, strict=True))
-reading_traces = claims.Evidence.load(legs=[], paper=inp.paper, traces=zip(inp.reading_traces, inp.reading_trace_results, strict=True)).traces
 verdicts, cells = readings.evaluate_reading(
     reading,
     evidence,
     params={s: json.loads(Path(p).read_text()) for s, p in zip(snakemake.params.scenarios, inp.params, strict=True)},
     reading_legs={s: aggregate.read_frame(p) for s, p in zip(reading.scenarios, inp.reading_legs, strict=True)},
     reading_params={s: json.loads(Path(p).read_text()) for s, p in zip(reading.scenarios, inp.reading_params, strict=True)},
-    reading_traces=reading_traces,
+    reading_traces=claims.load_traced_runs(zip(inp.reading_traces, inp.reading_trace_results, strict=True)),
     tolerances=tolerance.load_tolerances(inp.tolerances, inp.paper),
     boot=aggregate.Bootstrap(**snakemake.params.bootstrap),
     thresholds=snakemake.params.thresholds,
