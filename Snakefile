@@ -72,3 +72,10 @@ rule all:
         "report/index.md",
         ALL_PRODUCTS,
         READING_PRODUCTS,
+
+
+rule grid:
+    """The paper's tables, figures and claims from the 100-seed main grid, before the readings
+    (scripts/reproduce.sh runs it first; Figs. 6-8 also draw `figures.reading_beside`)."""
+    input:
+        ALL_PRODUCTS,

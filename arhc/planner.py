@@ -40,7 +40,7 @@ from __future__ import annotations
 import functools
 import time
 from dataclasses import dataclass, replace
-from typing import Any, Callable, NamedTuple
+from typing import Callable, NamedTuple
 
 import numpy as np
 import scipy.optimize
@@ -424,54 +424,47 @@ def _slsqp_core(
     """SLSQP (Kraft 1988) by its compiled step ``scipy.optimize._slsqplib.slsqp``, without
     scipy's generic wrapper, which costs ~8x the arithmetic per evaluation here.
 
-    ``at(u)`` returns ``(f, grad f, g, jac g)`` at ``u`` (inequalities ``g >= 0``).  The loop,
-    its state, workspace sizes and the memo of ``f`` and ``grad f`` by value (scipy's
-    ``ScalarFunction``) are those of scipy 1.17's ``_minimize_slsqp`` with box bounds
-    ``|u| <= omega_max`` and no equality constraint, so the iterates are scipy's bit for bit
-    (tests/test_planner.py; scipy is pinned for this private interface).  Returns the last
-    iterate, the exit mode (0 converged) and the iterations.
+    ``at(u)`` returns ``(f, grad f, g, jac g)`` at ``u`` (inequalities ``g >= 0``), memoised
+    on ``u`` (SLSQP asks for the values and the derivatives at a point in separate steps).  The
+    loop, its state and workspace sizes are those of scipy 1.17's ``_minimize_slsqp`` with box
+    bounds ``|u| <= omega_max`` and no equality constraint, and its steps are given the same
+    values at the same points, so the iterates are scipy's bit for bit (tests/test_planner.py;
+    scipy is pinned for this private interface).  Returns the last iterate, the exit mode
+    (0 converged) and the iterations.
     """
     from scipy.optimize._slsqplib import slsqp
 
     n = len(initial)
     lo, hi = np.full(n, -float(omega_max)), np.full(n, float(omega_max))
     x = np.clip(np.asarray(initial, dtype=np.float64).reshape(-1), lo, hi)
-    memo: dict[str, Any] = {"x": None}  # ScalarFunction's: the point, f and grad f there once asked
-
-    def remembered(u: NDArray[np.float64], key: str) -> Any:
-        if memo["x"] is None or not np.array_equal(u, memo["x"]):
-            memo.clear()
-            memo["x"] = u.astype(np.float64)
-        if key not in memo:
-            values = at(memo["x"].copy())
-            memo[key] = values[0] if key == "f" else np.atleast_1d(values[1])
-        return memo[key]
-
-    m = len(np.atleast_1d(at(x)[2])) if constrained else 0
+    f, gradient, g, jac = at(x.copy())  # a copy: slsqp updates x in place
+    m = len(np.atleast_1d(g)) if constrained else 0
     state = {"acc": tolerance, "alpha": 0.0, "f0": 0.0, "gs": 0.0, "h1": 0.0, "h2": 0.0, "h3": 0.0, "h4": 0.0,
              "t": 0.0, "t0": 0.0, "tol": 10.0 * tolerance, "exact": 0, "inconsistent": 0, "reset": 0, "iter": 0,
              "itermax": int(max_iterations), "line": 0, "m": m, "meq": 0, "mode": 0, "n": n}  # fmt: skip
     indices = np.zeros(max(m + 2 * n + 2, 1), dtype=np.int32)
     size = n * (n + 1) // 2 + 3 * m * n + 9 * m + 8 * n * n + 35 * n + 28 + (0 if m else 2 * n * (n + 1))
     buffer = np.zeros(max(size, 1), dtype=np.float64)
-    f, gradient = remembered(x, "f"), remembered(x, "grad")  # as ScalarFunction's construction
+    gradient = np.atleast_1d(gradient)
     multipliers = np.zeros(max(1, m + 2 * n + 2), dtype=np.float64)
     jacobian = np.zeros((max(1, m), n), dtype=np.float64, order="F")
     constraints = np.zeros(max(1, m), dtype=np.float64)
     if m:
-        jacobian[:m] = np.atleast_2d(at(x)[3])
-        constraints[:m] = np.atleast_1d(at(x)[2]).ravel()
+        jacobian[:m] = jac
+        constraints[:m] = g
     while True:
         slsqp(state, f, gradient, jacobian, constraints, x, multipliers, lo, hi, buffer, indices)
-        if state["mode"] == 1:  # f and g at the new x
-            f = remembered(x, "f")
+        mode = state["mode"]
+        if mode == 1:  # f and g at the new x
+            f, _, g, _ = at(x.copy())
             if m:
-                constraints[:m] = np.atleast_1d(at(x)[2]).ravel()
-        if state["mode"] == -1:  # their derivatives
-            gradient = remembered(x, "grad")
+                constraints[:m] = g
+        elif mode == -1:  # their derivatives
+            _, gradient, _, jac = at(x.copy())
+            gradient = np.atleast_1d(gradient)
             if m:
-                jacobian[:m] = np.atleast_2d(at(x)[3])
-        if abs(state["mode"]) != 1:
+                jacobian[:m] = jac
+        else:
             break
     return np.asarray(x, dtype=float), int(state["mode"]), int(state["iter"])
 

@@ -301,6 +301,11 @@ def assumptions_section(config: Mapping[str, Any], params: Sequence[str | Path])
     return "\n".join(out)
 
 
+def _batch_sizes(batch_size: Mapping[str, int]) -> str:
+    """``{"grid": 100, ...}`` as "seeds per simulation job: 100 (grid), ..."."""
+    return "seeds per simulation job: " + ", ".join(f"{size} ({kind})" for kind, size in batch_size.items())
+
+
 def environment_section(config: Mapping[str, Any], benchmarks: Iterable[str | Path]) -> str:
     versions, host = software_versions(), machine()
     per_rule, totals = job_times(benchmarks)
@@ -308,7 +313,7 @@ def environment_section(config: Mapping[str, Any], benchmarks: Iterable[str | Pa
     out = ["## Run\n"]
     out.append(
         f"Seeds {seeds['first']}-{seeds['first'] + seeds['count'] - 1} per (scenario, setting) unless a scenario sets its own, "
-        f"{config['batch_size']} seed(s) per simulation job; bootstrap {config['bootstrap']['resamples']} resamples, "
+        f"{_batch_sizes(config['batch_size'])}; bootstrap {config['bootstrap']['resamples']} resamples, "
         f"{config['bootstrap']['confidence']:.0%} intervals, seed {config['bootstrap']['seed']}.\n"
     )
     out.append(

@@ -15,7 +15,7 @@ seeds:
   first: 0
   count: 2
 
-batch_size: 1      # 2 seeds cannot fill a block of 10
+batch_size: {grid: 1, readings: 1, traces: 1}   # 2 seeds cannot fill a block of 10
 
 readings:          # every reading on one seed (its quantity's own seed counts replaced too)
   seeds: {first: 0, count: 1}

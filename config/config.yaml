@@ -17,10 +17,16 @@ seeds:
   first: 0
   count: 100
 
-# Seeds per simulation job: 1, 10 or 100.  A job simulates one block of consecutive seed numbers
-# (0-9, 10-19, ...) and writes one JSON per seed, so `seeds.first` and `seeds.count` must be
-# multiples of it.  10 amortises the ~1 s Python start-up over ~10-30 s of simulation.
-batch_size: 10
+# Seeds per simulation job, by kind of job: 1, 10 or 100.  A job simulates one block of
+# consecutive seed numbers (0-99, or 0-9, 10-19, ...) and writes one file per seed, so the seeds
+# of its kind must be whole blocks.  A job costs ~1 s of Python start-up and ~0.2 s of Snakemake's
+# CPU (docs/design.md#jobs): the main grid runs each (scenario, setting) in one job of 100 seeds
+# (29 jobs of 4-90 s, 2 cores busy to the end); the readings, with 10-20 seeds, in blocks of 10;
+# traces in blocks of 10 (a block re-runs its unlisted seeds too: 14 short runs here).
+batch_size:
+  grid: 100
+  readings: 10
+  traces: 10
 
 # Scenarios and the settings simulated for each.  `params` overrides the scenario's defaults
 # (arhc.missions.default_params); an unknown key stops the workflow before any job runs.

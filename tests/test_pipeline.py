@@ -51,7 +51,8 @@ def test_shipped_configs_are_valid() -> None:
         ({"scenarios": {"nav-foo": {"settings": ["Short"], "params": {}}}}, "'nav-foo' was unexpected"),
         ({"scenarios": {"nav-fixed": {"settings": ["Short", "Medium"], "params": {}}}}, "'Medium' is not one of"),
         ({"scenarios": {"intercept": {"settings": ["Short"], "params": {}}}}, "'Short' is not one of"),
-        ({"batch_size": 7}, "instance['batch_size']"),
+        ({"batch_size": {"grid": 7}}, "instance['batch_size']['grid']"),
+        ({"batch_size": {"trajectories": 10}}, "'trajectories' was unexpected"),
         ({"bootstrap": {"confidence": 1.5}}, "instance['bootstrap']['confidence']"),
         ({"traces": {"nav-fixed": {"settings": ["Adapt1"], "seeds": [-1]}}}, "instance['traces']['nav-fixed']['seeds'][0]"),
     ],
@@ -75,7 +76,7 @@ def snakemake(*args: str, configfile: Path | None = None) -> subprocess.Complete
     [
         ({"seeds": {"count": -3}}, "instance['seeds']['count']"),
         ({"scenarios": {"nav-foo": {"settings": ["Short"], "params": {}}}}, "'nav-foo' was unexpected"),
-        ({"seeds": {"count": 15}}, "config seeds: first (0) and count (15) must be multiples of batch_size (10)"),
+        ({"seeds": {"count": 15}}, "config seeds: first (0) and count (15) must be multiples of batch_size.grid (100)"),
         ({"scenarios": {"nav-fixed": {"params": {"n_treez": 3}}}}, "config scenarios.nav-fixed.params: unknown parameter 'n_treez'"),
         ({"figures": {"fig05": {"seed": 7}}}, "config figures.fig05"),
         ({"scenarios": {"standoff": {"params": {"dt": 0}}}}, "config scenarios.standoff.params: parameter 'dt'"),
@@ -85,7 +86,7 @@ def snakemake(*args: str, configfile: Path | None = None) -> subprocess.Complete
          "config readings.quantities.gradients.alternatives.gradients-fd: parameter 'backend'"),
         ({"readings": {"quantities": {"gradients": {"alternatives": {"gradients-fd": {"gradientz": 1}}}}}},
          "gradients-fd: unknown parameter 'gradientz'"),
-        ({"readings": {"seeds": {"first": 0, "count": 15}}}, "must be multiples of batch_size (10)"),
+        ({"readings": {"seeds": {"first": 0, "count": 15}}}, "must be multiples of batch_size.readings (10)"),
         ({"figures": {"reading_beside": "range-gauss4"}}, "config figures.reading_beside: 'range-gauss4' is not a reading"),
     ],
 )
@@ -126,15 +127,15 @@ def job_counts(output: str) -> dict[str, int]:
 
 @pytest.mark.slow
 def test_dag_of_the_full_configuration() -> None:
-    """100 seeds x 29 (scenario, setting) pairs in blocks of 10, one trace job per traced run."""
+    """100 seeds x 29 (scenario, setting) pairs in blocks of 100, traces in blocks of 10."""
     run = snakemake("--dry-run", "--forceall")
     assert run.returncode == 0, run.stderr
     counts = job_counts(run.stdout)
     config = full_config()
     pairs = sum(len(s["settings"]) for s in config["scenarios"].values())
-    traced = sum(len(t["settings"]) * len(t["seeds"]) for t in config["traces"].values())
-    assert counts["simulate"] == pairs * config["seeds"]["count"] // config["batch_size"]
-    assert counts["trace"] == traced
+    trace_blocks = sum(len(t["settings"]) * len({seed // 10 for seed in t["seeds"]}) for t in config["traces"].values())
+    assert counts["simulate"] == pairs * config["seeds"]["count"] // config["batch_size"]["grid"] == 29
+    assert counts["trace"] == trace_blocks == 12
     assert counts["table"] == 6 and counts["summary_table"] == len(config["scenarios"])
     assert counts["fig04"] == 1 and counts["cost_compute_figure"] == 3 and counts["trace_figure"] == 6
     for rule in ("aggregate", "claims", "compare", "report_index"):
@@ -143,13 +144,14 @@ def test_dag_of_the_full_configuration() -> None:
 
 @pytest.mark.slow
 def test_one_seed_is_addressable_and_reruns_only_its_block() -> None:
-    """Asking for one seed's file schedules exactly its block of 10 seeds, with the simulation code as input."""
+    """Asking for one seed's file schedules exactly its block (all 100 seeds of its setting in the
+    full configuration), with the simulation code as input."""
     run = snakemake("--dry-run", "--forceall", "results/runs/nav-fixed/Adapt1/seed0037.json")
     assert run.returncode == 0, run.stderr
     counts = job_counts(run.stdout)
     assert counts == {"simulate": 1}
     outputs = re.search(r"rule simulate:.*?output: ([^\n]+)", run.stdout, re.S).group(1).split(", ")
-    assert outputs == [f"results/runs/nav-fixed/Adapt1/seed00{k}.json" for k in range(30, 40)]
+    assert outputs == [f"results/runs/nav-fixed/Adapt1/seed{k:04d}.json" for k in range(100)]
     inputs = re.search(r"rule simulate:.*?input: ([^\n]+)", run.stdout, re.S).group(1).split(", ")
     assert str(ROOT / "arhc/planner.py") in inputs  # repository files by absolute path (outputs go to output_dir)
     assert not [path for path in inputs if "figures" in path or path.endswith(("aggregate.py", "claims.py", "reporting.py"))]

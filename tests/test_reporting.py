@@ -46,7 +46,7 @@ def write_sample_index(tmp_path, words: int = 1) -> str:
                    "tol": 0.1, "band_low": None, "band_high": None, "lower_bound": None, "passed": False,
                    "reason": " ".join(["r"] * words)}]).to_csv(tmp_path / "cells.csv", index=False)
     pd.DataFrame([{"rerun": "x", "batch": "y", "identical": True, "difference": ""}]).to_csv(tmp_path / "reruns.csv", index=False)
-    config = {"run_label": "test", "seeds": {"first": 0, "count": 3}, "batch_size": 1,
+    config = {"run_label": "test", "seeds": {"first": 0, "count": 3}, "batch_size": {"grid": 1, "readings": 1, "traces": 1},
               "bootstrap": {"resamples": 100, "confidence": 0.95, "seed": 1},
               "assumptions": [" ".join(["an assumption"] * words)], "scenarios": {"nav-fixed": {"params": {"n_trees": 100}}}}
     out = tmp_path / "report" / "index.md"

@@ -1,10 +1,10 @@
 # Grid of the pipeline: scenario x setting x seed, from the (schema-validated) config.
 #
 # A seed's result lives at results/runs/{scenario}/{setting}/seed{NNNN}.json (four digits).
-# One `simulate` job computes one block of `batch_size` consecutive seeds: with batch_size 10 the
-# block wildcard is the first three digits ("003" -> seeds 0030-0039) and the job's outputs are
-# seed{block}0.json ... seed{block}9.json, so every seed stays addressable, and deleting one
-# seed's file re-runs exactly its block and what depends on it.
+# One simulation job computes one block of consecutive seeds (`batch_size`: 1, 10 or 100 per kind
+# of job).  The block wildcard is the seeds' common leading digits: in blocks of 10, "003" ->
+# seeds 0030-0039, and the job's outputs are seed0030.json ... seed0039.json, so every seed stays
+# addressable, and deleting one seed's file re-runs exactly its block and what depends on it.
 
 import re
 from pathlib import Path
@@ -18,9 +18,42 @@ def repo(path):
 
 
 SEED_DIGITS = 4
-BLOCK_DIGITS = SEED_DIGITS - {1: 0, 10: 1, 100: 2}[config["batch_size"]]
-SLOT_DIGITS = SEED_DIGITS - BLOCK_DIGITS
-SLOTS = [f"{slot:0{SLOT_DIGITS}d}" if SLOT_DIGITS else "" for slot in range(config["batch_size"])]
+
+
+class SeedBlocks:
+    """Simulation jobs of `size` (1, 10 or 100) consecutive seeds, named by their leading digits."""
+
+    def __init__(self, kind):
+        self.kind = kind
+        self.size = config["batch_size"][kind]
+        self.digits = SEED_DIGITS - {1: 0, 10: 1, 100: 2}[self.size]
+        slot_digits = SEED_DIGITS - self.digits
+        self.slots = [f"{slot:0{slot_digits}d}" if slot_digits else "" for slot in range(self.size)]
+        self.wildcard = rf"\d{{{self.digits}}}"  # constraint of the `block` wildcard
+
+    def outputs(self, pattern):
+        """The files of one block job: `pattern` with `{seed}` -> `{block}<slot>`."""
+        return [pattern.replace("{seed}", f"{{block}}{slot}") for slot in self.slots]
+
+    def seeds(self, block):
+        """Seed numbers of one block."""
+        first = int(block) * self.size
+        return list(range(first, first + self.size))
+
+    def of(self, seeds):
+        """Block wildcards of the jobs that simulate `seeds`."""
+        return sorted({seed_name(seed)[: self.digits] for seed in seeds})
+
+    def check(self, key, first, count):
+        """Seeds `first .. first + count - 1` (config `key`) fill whole jobs."""
+        if first % self.size or count % self.size:
+            raise ValueError(
+                f"config {key}: first ({first}) and count ({count}) must be multiples of "
+                f"batch_size.{self.kind} ({self.size}); a simulation job runs one block of {self.size} consecutive seeds"
+            )
+
+
+GRID_BLOCKS, READING_BLOCKS, TRACE_BLOCKS = (SeedBlocks(kind) for kind in ("grid", "readings", "traces"))
 
 SCENARIOS = list(config["scenarios"])
 
@@ -46,7 +79,6 @@ wildcard_constraints:
     scenario=one_of(SCENARIOS),
     setting=r"[A-Za-z][A-Za-z0-9]*",
     seed=rf"\d{{{SEED_DIGITS}}}",
-    block=rf"\d{{{BLOCK_DIGITS}}}",
 
 
 def seed_name(seed):
@@ -61,12 +93,6 @@ def scenario_seeds(scenario):
 
 def settings_of(scenario):
     return config["scenarios"][scenario]["settings"]
-
-
-def block_seeds(block):
-    """Seed numbers of one block (the `block` wildcard is their common leading digits)."""
-    first = int(block) * config["batch_size"]
-    return list(range(first, first + config["batch_size"]))
 
 
 def run_files(scenario, seeds=None, pattern=RUN, **fields):
@@ -90,6 +116,12 @@ def traced_runs(scenario):
     ]
 
 
+def kept_runs(scenario):
+    """(source, committed copy) of every file kept of one scenario's traced runs (keep.smk)."""
+    pairs = [(TRACE, KEPT_TRACE), (TRACE_RESULT, KEPT_TRACE_RESULT), (RUN, KEPT_RUN)]
+    return [(source.format(**run), copy.format(**run)) for run in traced_runs(scenario) for source, copy in pairs]
+
+
 def trace_files(scenario, pattern=TRACE):
     """Trace files (or, with `pattern`, other per-run files) of one scenario's traced runs."""
     return [pattern.format(**run) for run in traced_runs(scenario)]
@@ -99,22 +131,12 @@ def aggregate_files(scenarios):
     return [f"report/data/{scenario}/legs.csv" for scenario in scenarios if scenario in SCENARIOS]
 
 
-def _check_seed_blocks(key, first, count):
-    """Seeds `first .. first + count - 1` (config `key`) fill whole simulation jobs."""
-    batch = config["batch_size"]
-    if first % batch or count % batch:
-        raise ValueError(
-            f"config {key}: first ({first}) and count ({count}) must be multiples of "
-            f"batch_size ({batch}); a simulation job runs one block of {batch} consecutive seeds"
-        )
-
-
 def _check_config():
     """Checks the JSON schema cannot express; each error names the offending key."""
     for scenario in SCENARIOS:
         key = f"scenarios.{scenario}.seeds" if "seeds" in config["scenarios"][scenario] else "seeds"
         seeds = config["scenarios"][scenario].get("seeds", config["seeds"])
-        _check_seed_blocks(key, seeds["first"], seeds["count"])
+        GRID_BLOCKS.check(key, seeds["first"], seeds["count"])
         if seeds["first"] + seeds["count"] > 10**SEED_DIGITS:
             raise ValueError(
                 f"config {key}: seeds must stay below {10**SEED_DIGITS} (file names have {SEED_DIGITS} digits)"
@@ -205,21 +227,20 @@ RERUNS = [
 ]
 
 
-def seed_blocks(seeds):
-    """Block wildcards (leading seed digits) of the simulation jobs of `seeds`."""
-    return sorted({seed_name(seed)[:BLOCK_DIGITS] for seed in seeds})
-
-
 def benchmark_files():
     """Benchmark file of every job behind the report (for its job-time accounting)."""
     files = [
         f"results/benchmarks/simulate/{scenario}/{setting}/block{block}.tsv"
         for scenario in SCENARIOS
         for setting in settings_of(scenario)
-        for block in seed_blocks(scenario_seeds(scenario))
+        for block in GRID_BLOCKS.of(scenario_seeds(scenario))
     ]
-    trace_benchmark = "results/benchmarks/trace/{scenario}/{setting}/seed{seed}.tsv"
-    files += [path for scenario in SCENARIOS for path in trace_files(scenario, trace_benchmark)]
+    files += [
+        f"results/benchmarks/trace/{scenario}/{setting}/block{block}.tsv"
+        for scenario, traced in config["traces"].items()
+        for setting in traced["settings"]
+        for block in TRACE_BLOCKS.of(traced["seeds"])
+    ]
     files += [f"results/benchmarks/aggregate/{scenario}.tsv" for scenario in SCENARIOS]
     files += [f"results/benchmarks/tables/{table}.tsv" for table in TABLES]
     files += [f"results/benchmarks/tables/summary-{scenario}.tsv" for scenario in SCENARIOS]
@@ -229,7 +250,7 @@ def benchmark_files():
         for reading in READINGS
         for scenario in READINGS[reading].scenarios
         for setting in settings_of(scenario)
-        for block in seed_blocks(READINGS[reading].seeds)
+        for block in READING_BLOCKS.of(READINGS[reading].seeds)
     ]
     files += [f"results/benchmarks/readings/{reading}/claims.tsv" for reading in READINGS]
     return files + ["results/benchmarks/compare.tsv", "results/benchmarks/claims.tsv"]
@@ -319,7 +340,7 @@ def _check_readings():
     for name, reading in READINGS.items():
         where = f"config readings.quantities.{reading.quantity}"
         seeds = reading.seeds
-        _check_seed_blocks(f"readings.quantities.{reading.quantity}.seeds", seeds[0], len(seeds))
+        READING_BLOCKS.check(f"readings.quantities.{reading.quantity}.seeds", seeds[0], len(seeds))
         for scenario in reading.scenarios:
             if scenario not in SCENARIOS:
                 raise ValueError(f"{where}.scenarios: {scenario!r} is not in `scenarios`")

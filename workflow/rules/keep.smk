@@ -25,20 +25,22 @@ rule keep_aggregate:
         "cp {input} {output} 2> {log}"
 
 
-rule keep_run:
-    """Committed copy of one traced run's trace, its result, or the batch result of the same seed."""
-    input:
-        "results/{kind}/{scenario}/{setting}/seed{seed}.{ext}",
-    output:
-        "report/data/{kind}/{scenario}/{setting}/seed{seed}.{ext}",
-    log:
-        "logs/keep/{kind}/{scenario}/{setting}/seed{seed}.{ext}.log",
-    wildcard_constraints:
-        kind="runs|traces",
-        ext="json|npz",
-    conda:
-        CONDA_ENV
-    message:
-        "keep {output}"
-    shell:
-        "cp {input} {output} 2> {log}"
+# One copy job per scenario (not per file: a job costs Snakemake ~0.2 s of CPU), so naming a
+# figure after a re-simulation copies only its scenario's runs.
+for scenario in config["traces"]:
+
+    rule:
+        name:
+            f"keep_runs_{scenario}"
+        input:
+            [source for source, _ in kept_runs(scenario)],
+        output:
+            [copy for _, copy in kept_runs(scenario)],
+        log:
+            f"logs/keep/runs-{scenario}.log",
+        conda:
+            CONDA_ENV
+        message:
+            f"keep the traced runs of {scenario}"
+        shell:
+            'set -- {output}; for source in {input}; do cp "$source" "$1"; shift; done 2> {log}'

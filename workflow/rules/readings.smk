@@ -11,31 +11,33 @@ rule simulate_reading:
     input:
         code=SIMULATION_CODE,
     output:
-        runs=expand("results/readings/{{reading}}/{{scenario}}/{{setting}}/seed{{block}}{slot}.json", slot=SLOTS),
+        runs=READING_BLOCKS.outputs(READING_RUN),
     log:
         "logs/readings/{reading}/{scenario}/{setting}/block{block}.log",
     benchmark:
         "results/benchmarks/readings/{reading}/{scenario}/{setting}/block{block}.tsv"
     wildcard_constraints:
         scenario=one_of(set(SCENARIOS) - set(TRACED_READING_SCENARIOS)),
+        block=READING_BLOCKS.wildcard,
     conda:
         CONDA_ENV
     threads: 1
     resources:
-        runtime=lambda wildcards: 5 * config["batch_size"] + 5,
+        runtime=lambda wildcards: 5 * READING_BLOCKS.size + 5,
     params:
         overrides=reading_overrides,
-        seeds=lambda wildcards: block_seeds(wildcards.block),
+        seeds=lambda wildcards: READING_BLOCKS.seeds(wildcards.block),
     script:
         "../scripts/simulate.py"
 
 
 use rule simulate_reading as simulate_reading_traced with:
     output:
-        runs=expand("results/readings/{{reading}}/{{scenario}}/{{setting}}/seed{{block}}{slot}.json", slot=SLOTS),
-        traces=expand("results/readings/{{reading}}/{{scenario}}/{{setting}}/seed{{block}}{slot}.npz", slot=SLOTS),
+        runs=READING_BLOCKS.outputs(READING_RUN),
+        traces=READING_BLOCKS.outputs(READING_TRACE),
     wildcard_constraints:
         scenario=one_of(TRACED_READING_SCENARIOS),
+        block=READING_BLOCKS.wildcard,
 
 
 rule aggregate_reading:

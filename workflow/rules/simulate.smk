@@ -26,40 +26,46 @@ rule simulate:
     input:
         code=SIMULATION_CODE,
     output:
-        expand("results/runs/{{scenario}}/{{setting}}/seed{{block}}{slot}.json", slot=SLOTS),
+        GRID_BLOCKS.outputs(RUN),
     log:
         "logs/simulate/{scenario}/{setting}/block{block}.log",
     benchmark:
         "results/benchmarks/simulate/{scenario}/{setting}/block{block}.tsv"
+    wildcard_constraints:
+        block=GRID_BLOCKS.wildcard,
     conda:
         CONDA_ENV
     threads: 1
     resources:
-        runtime=lambda wildcards: 2 * config["batch_size"] + 5,
+        runtime=lambda wildcards: 2 * GRID_BLOCKS.size + 5,
     params:
         overrides=lambda wildcards: config["scenarios"][wildcards.scenario]["params"],
-        seeds=lambda wildcards: block_seeds(wildcards.block),
+        seeds=lambda wildcards: GRID_BLOCKS.seeds(wildcards.block),
     script:
         "../scripts/simulate.py"
 
 
 rule trace:
-    """Re-run of one seed writing its trace (.npz) for figures; same result as the batch run."""
+    """Re-run of one block of seeds writing a trace (.npz) per seed for figures and claims; the
+    same results as the batch runs (checked).  Only the configured seeds of a block are kept."""
     input:
         code=SIMULATION_CODE,
     output:
-        trace=TRACE,
-        result=TRACE_RESULT,
+        traces=TRACE_BLOCKS.outputs(TRACE),
+        runs=TRACE_BLOCKS.outputs(TRACE_RESULT),
     log:
-        "logs/trace/{scenario}/{setting}/seed{seed}.log",
+        "logs/trace/{scenario}/{setting}/block{block}.log",
     benchmark:
-        "results/benchmarks/trace/{scenario}/{setting}/seed{seed}.tsv"
+        "results/benchmarks/trace/{scenario}/{setting}/block{block}.tsv"
+    wildcard_constraints:
+        block=TRACE_BLOCKS.wildcard,
     conda:
         CONDA_ENV
     threads: 1
     resources:
-        runtime=10,
+        runtime=lambda wildcards: 2 * TRACE_BLOCKS.size + 5,
     params:
         overrides=lambda wildcards: config["scenarios"][wildcards.scenario]["params"],
+        seeds=lambda wildcards: TRACE_BLOCKS.seeds(wildcards.block),
     script:
-        "../scripts/trace.py"
+        "../scripts/simulate.py"

@@ -70,8 +70,14 @@ properties:
   output_dir: {type: string, minLength: 1, pattern: "^[^/]"}   # relative to the repository
   seeds: {$ref: "#/$defs/seeds"}
   batch_size:
-    enum: [1, 10, 100]
-    description: seeds per simulation job (a block of consecutive seed numbers)
+    type: object
+    additionalProperties: false
+    required: [grid, readings, traces]
+    description: seeds per simulation job (a block of consecutive seed numbers), by kind of job
+    properties:
+      grid: {enum: [1, 10, 100]}
+      readings: {enum: [1, 10, 100]}
+      traces: {enum: [1, 10, 100]}
   scenarios:
     type: object
     additionalProperties: false
