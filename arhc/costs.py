@@ -34,6 +34,7 @@ stages x 50 obstacles, against ~100 us for the same in numpy.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
@@ -518,13 +519,14 @@ def _constraint_kernel(positions, jacobian, stage, obstacle, safe_positions, saf
 
 @numba.njit(cache=True)
 def _constrained_form_kernel(
-    u, pose, speed, ts, goal, has_goal, goal_radius_sq, w_u, w_nav, w_goal, w_safe,
+    pose, speed, ts, goal, has_goal, goal_radius_sq, w_u, w_nav, w_goal, w_safe,
     safe_positions, safe_shapes, r_barrier_sq,
     info_positions, info_prior, info_scale, info_constant, sigma_sq, max_range, half_fov,
-    stage, obstacle, barrier_positions, barrier_shapes, barrier_r_sq, scale, margin,
+    stage, obstacle, barrier_positions, barrier_shapes, barrier_r_sq, scale, margin, u,
 ):  # fmt: skip
     """One point of :func:`constrained_form`: the kernels of ``linearise``, ``evaluate`` and
-    ``safety_constraints`` in one call, with the same floating-point operations in the same order."""
+    ``safety_constraints`` in one call, with the same floating-point operations in the same order.
+    ``u`` comes last so that the problem's arguments can be bound by ``functools.partial``."""
     n = u.shape[0]
     positions, headings, jacobian = _rollout_with_jacobian(pose, u, speed, ts)
     parts, grad_p = np.empty(4), np.empty((n, 2))
@@ -562,10 +564,7 @@ def constrained_form(
         stage, obstacle, model.safe_positions, model.safe_shapes, model.r_barrier_sq, float(scale), float(margin),
     )  # fmt: skip
 
-    def at(u: NDArray[np.float64]):
-        return _constrained_form_kernel(u, *arguments)
-
-    return at
+    return functools.partial(_constrained_form_kernel, *arguments)  # no Python frame per call
 
 
 @dataclass(frozen=True)

@@ -81,7 +81,10 @@ def job_times(benchmarks: Iterable[str | Path]) -> tuple[pd.DataFrame, dict[str,
     """Per-rule job counts and times from Snakemake benchmark files, and the run's overall span.
 
     A benchmark file is written when its job ends, so a job ran from ``mtime - s`` to ``mtime``;
-    the span is first start to last end over the jobs behind this report.
+    the span is first start to last end over the jobs behind this report.  A job's CPU seconds
+    come from its own record ``<benchmark>.cpu`` where it wrote one (the simulation jobs: their
+    process's user + system time), else from the benchmark's ``cpu_time``, which Snakemake
+    samples every 0.5 s for 15 s and then every 30 s, so it misses up to 30 s of a longer job.
     """
     rows = []
     missing = 0
@@ -93,7 +96,9 @@ def job_times(benchmarks: Iterable[str | Path]) -> tuple[pd.DataFrame, dict[str,
         end = path.stat().st_mtime
         below = path.parts[path.parts.index("benchmarks") + 1 :] if "benchmarks" in path.parts else (path.name,)
         rule = Path(below[0]).stem  # results/benchmarks/<rule>/... or results/benchmarks/<rule>.tsv
-        rows.append({"rule": rule, "wall_s": float(record["s"]), "cpu_s": float(record.get("cpu_time", float("nan"))), "start": end - float(record["s"]), "end": end})
+        own = path.with_suffix(".cpu")
+        cpu = float(own.read_text()) if own.exists() else float(record.get("cpu_time", float("nan")))
+        rows.append({"rule": rule, "wall_s": float(record["s"]), "cpu_s": cpu, "start": end - float(record["s"]), "end": end})
     frame = pd.DataFrame(rows, columns=["rule", "wall_s", "cpu_s", "start", "end"])
     per_rule = frame.groupby("rule", sort=False).agg(jobs=("wall_s", "size"), wall_s=("wall_s", "sum"), cpu_s=("cpu_s", "sum")).reset_index()
     last = last_session(frame)

@@ -10,6 +10,11 @@ The trees alternate for ``--rounds`` rounds (base, new, base, new, ...) and each
 minimum over the rounds (the least disturbed by other jobs on a shared machine).  Reported:
 the CPU of the runs by scenario, the start-up of a job (``import arhc.missions`` and the
 planner warm-up) and the whole process CPU (start-up + runs), each with the ratio base / new.
+The last line scales them to the simulate jobs of each tree's full configuration
+(``config/config.yaml``): the runs' CPU times the seeds per setting over the sub-grid's, plus
+one start-up per job (seeds per setting over that tree's batch size for the main grid).  It is
+an estimate from measured parts, not a measured run; Snakemake's own benchmark files cannot
+give one (its CPU sampling misses up to 30 s of a long job).
 """
 
 from __future__ import annotations
@@ -20,6 +25,8 @@ import subprocess
 import sys
 import tempfile
 from pathlib import Path
+
+import yaml
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "scripts"))
@@ -75,6 +82,22 @@ def summary(records: list[dict]) -> dict[str, float]:
     return out
 
 
+def full_grid_jobs(tree: Path) -> tuple[int, int]:
+    """Seeds per setting and simulate jobs of the main grid in ``tree``'s full configuration."""
+    config = yaml.safe_load((tree / "config" / "config.yaml").read_text())
+    batch = config["batch_size"]
+    batch = batch["grid"] if isinstance(batch, dict) else batch  # one size for every job before 268f9cb
+    seeds = config["seeds"]["count"]
+    pairs = sum(len(spec["settings"]) * spec.get("seeds", config["seeds"])["count"] // batch for spec in config["scenarios"].values())
+    return seeds, pairs
+
+
+def full_grid_estimate(summary_: dict[str, float], n_seeds: int, grid: tuple[int, int]) -> float:
+    """Simulate CPU of the full main grid from the sub-grid (see the module docstring)."""
+    seeds, jobs = grid
+    return summary_["all runs"] * seeds / n_seeds + jobs * (summary_["start-up: import"] + summary_["start-up: warm-up"])
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--base", required=True, help="git revision to compare the working tree with")
@@ -87,6 +110,7 @@ def main() -> int:
         for _ in range(args.rounds):
             records["base"].append(measure(base_tree, args.scenarios, args.seeds))
             records["new"].append(measure(ROOT, args.scenarios, args.seeds))
+        grids = {"base": full_grid_jobs(base_tree), "new": full_grid_jobs(ROOT)}
     base, new = summary(records["base"]), summary(records["new"])
     n_runs = len(records["new"][0]["runs"])
     print(f"{n_runs} runs (seeds {args.seeds}, {len(args.scenarios)} scenarios, every setting) per tree, "
@@ -94,6 +118,11 @@ def main() -> int:
     print(f"{'':28s} {'base s':>8s} {'new s':>8s} {'base/new':>8s}")
     for key in base:
         print(f"{key:28s} {base[key]:8.2f} {new[key]:8.2f} {base[key] / max(new[key], 1e-9):8.2f}")
+        if key == "process (start-up + runs)":
+            base_full = full_grid_estimate(base, len(args.seeds), grids["base"])
+            new_full = full_grid_estimate(new, len(args.seeds), grids["new"])
+            jobs = f"{grids['base'][1]} / {grids['new'][1]} jobs"
+            print(f"{'full grid as jobs (estimate)':28s} {base_full:8.0f} {new_full:8.0f} {base_full / new_full:8.2f}  ({jobs})")
     return 0
 
 

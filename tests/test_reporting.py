@@ -24,6 +24,9 @@ def test_job_times_from_benchmark_files(tmp_path) -> None:
     per_rule, totals = reporting.job_times([folder / "a.tsv", folder / "b.tsv", folder / "missing.tsv"])
     assert per_rule.to_dict("records") == [{"rule": "simulate", "jobs": 2, "wall_s": 5.0, "cpu_s": 2.5}]
     assert totals["jobs"] == 2 and totals["missing"] == 1 and totals["cpu_s"] == 2.5
+    (folder / "b.cpu").write_text("2.75\n")  # a job's own record replaces the sampled cpu_time
+    per_rule, totals = reporting.job_times([folder / "a.tsv", folder / "b.tsv"])
+    assert per_rule.loc[0, "cpu_s"] == totals["cpu_s"] == 1.0 + 2.75
 
 
 def write_sample_index(tmp_path, words: int = 1) -> str:

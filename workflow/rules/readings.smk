@@ -13,7 +13,8 @@ rule simulate_reading:
     output:
         runs=READING_BLOCKS.outputs(READING_RUN),
     log:
-        "logs/readings/{reading}/{scenario}/{setting}/block{block}.log",
+        run="logs/readings/{reading}/{scenario}/{setting}/block{block}.log",
+        cpu="results/benchmarks/readings/{reading}/{scenario}/{setting}/block{block}.cpu",
     benchmark:
         "results/benchmarks/readings/{reading}/{scenario}/{setting}/block{block}.tsv"
     wildcard_constraints:

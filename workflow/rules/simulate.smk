@@ -28,7 +28,8 @@ rule simulate:
     output:
         GRID_BLOCKS.outputs(RUN),
     log:
-        "logs/simulate/{scenario}/{setting}/block{block}.log",
+        run="logs/simulate/{scenario}/{setting}/block{block}.log",
+        cpu="results/benchmarks/simulate/{scenario}/{setting}/block{block}.cpu",
     benchmark:
         "results/benchmarks/simulate/{scenario}/{setting}/block{block}.tsv"
     wildcard_constraints:
@@ -54,7 +55,8 @@ rule trace:
         traces=TRACE_BLOCKS.outputs(TRACE),
         runs=TRACE_BLOCKS.outputs(TRACE_RESULT),
     log:
-        "logs/trace/{scenario}/{setting}/block{block}.log",
+        run="logs/trace/{scenario}/{setting}/block{block}.log",
+        cpu="results/benchmarks/trace/{scenario}/{setting}/block{block}.cpu",
     benchmark:
         "results/benchmarks/trace/{scenario}/{setting}/block{block}.tsv"
     wildcard_constraints:

@@ -1,17 +1,22 @@
 """Simulate one block of seeds of one (scenario, setting); one result JSON (and trace) per seed.
 
 Each seed's line goes to the job's log and, as a short progress line, to Snakemake's console
-(the process's original stderr), so a block of 10 seeds is not minutes of silence.
+(the process's original stderr), so a block of seeds is not minutes of silence.  The job's CPU
+seconds (the whole process, start-up included) go to the `cpu` log beside its benchmark file:
+Snakemake samples a job's CPU every 0.5 s for 15 s, then every 30 s, so the benchmark's cpu_time
+misses up to 30 s of a long job (arhc.reporting.job_times prefers this record).
 """
 
+import resource
 import sys
 import time
+from pathlib import Path
 
 from arhc.missions import run_scenario
 from arhc.outputs import OutputSet, json_writer, npz_writer
 
 console = sys.__stderr__
-sys.stderr = sys.stdout = open(snakemake.log[0], "w", buffering=1)
+sys.stderr = sys.stdout = open(snakemake.log.run, "w", buffering=1)
 
 scenario, setting = snakemake.wildcards.scenario, snakemake.wildcards.setting
 params = dict(snakemake.params.overrides)
@@ -30,3 +35,5 @@ for done, (seed, out, trace) in enumerate(zip(seeds, runs, traces, strict=True),
     print(f"{label} seed {seed}: wall {run.result['wall_s']:.2f} s -> {out}")
     left = (time.monotonic() - start) / done * (len(seeds) - done)
     print(f"    {label} seed {seed} done ({done}/{len(seeds)} of the block, ~{left:.0f} s left in it)", file=console, flush=True)
+usage = resource.getrusage(resource.RUSAGE_SELF)
+Path(snakemake.log.cpu).write_text(f"{usage.ru_utime + usage.ru_stime:.3f}\n")
