@@ -17,6 +17,12 @@ tmp=$(mktemp)
     .venv/bin/python "benchmarks/$bench.py"
     echo '```'
   done
+  echo
+  echo "## bench_pipeline: before (25a4098, the commit before the performance issue) and after"
+  echo
+  echo '```'
+  .venv/bin/python benchmarks/bench_pipeline.py --base 25a4098 --rounds 2
+  echo '```'
 } | tee "$tmp"
 mkdir -p report
 mv "$tmp" "$out"
