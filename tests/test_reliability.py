@@ -152,13 +152,17 @@ def test_fig4_refuses_a_bad_folder(tmp_path: Path, capsys, target: str) -> None:
 @pytest.mark.parametrize("interrupt", [signal.SIGINT, signal.SIGTERM])
 def test_an_interrupted_run_leaves_nothing(tmp_path: Path, interrupt: signal.Signals) -> None:
     out = tmp_path / "new" / "run.json"
-    command = [*ARHC, "run", "--scenario", "exploration", "--setting", "Long", "--seed", "0",
+    # finite differences make the run last seconds (~3 s here, ~0.7 s with exact gradients), so
+    # the signal comes while it simulates, also on a faster machine
+    params = tmp_path / "p.yaml"
+    params.write_text("backend: slsqp-fd\n")
+    command = [*ARHC, "run", "--scenario", "exploration", "--setting", "Long", "--seed", "0", "--params", str(params),
                "--out", str(out), "--trace", str(tmp_path / "new" / "run.npz")]
     process = subprocess.Popen(command, stderr=subprocess.PIPE, text=True)
     deadline = time.monotonic() + 60
     while not out.parent.exists() and time.monotonic() < deadline:  # the folder exists once outputs are checked
         time.sleep(0.05)
-    time.sleep(0.5)
+    time.sleep(0.2)
     process.send_signal(interrupt)
     _, err = process.communicate(timeout=60)
     assert process.returncode == 128 + interrupt, err
