@@ -158,7 +158,10 @@ def test_an_interrupted_run_leaves_nothing(tmp_path: Path, interrupt: signal.Sig
     params.write_text("backend: slsqp-fd\n")
     command = [*ARHC, "run", "--scenario", "exploration", "--setting", "Long", "--seed", "0", "--params", str(params),
                "--out", str(out), "--trace", str(tmp_path / "new" / "run.npz")]
-    process = subprocess.Popen(command, stderr=subprocess.PIPE, text=True)
+    # SIGINT at its default in the child: a shell starts background jobs with SIGINT ignored, and
+    # a test suite launched in the background (`... &`) would pass that on (Ctrl-C semantics)
+    process = subprocess.Popen(command, stderr=subprocess.PIPE, text=True,
+                               preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     deadline = time.monotonic() + 60
     while not out.parent.exists() and time.monotonic() < deadline:  # the folder exists once outputs are checked
         time.sleep(0.05)
