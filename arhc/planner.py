@@ -69,7 +69,8 @@ SLSQP_DRIVERS = {"slsqp": "core", "slsqp-scipy": "scipy", "slsqp-fd": "scipy-fd"
 #: (1e-6) stops early (docs/design.md#planner-initial-guess-and-solver: ~0.98x the start cost); this one converges to the reference.
 SLSQP_FTOL = 1e-9
 #: Iterations per SLSQP start: the intercept's 22-stage re-plans need up to ~120 (a budget of 100
-#: left 13 % of them unconverged); navigation and exploration solves stay far below.
+#: left 13 % of them unconverged); navigation solves stay far below (7.6 on average), while 0.7 %
+#: of exploration solves reach the limit (docs/design.md#where-the-wall-time-of-a-full-run-goes).
 SLSQP_MAX_ITERATIONS = 300
 #: Constraints ask for ``d^T A d / r_barrier^2 - 1 >= BARRIER_MARGIN``: the optimisers meet
 #: constraints to ~1e-10, and a violation that small still costs ``W_safe * 1e-10 * r^2 ~ 10``.

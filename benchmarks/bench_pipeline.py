@@ -88,8 +88,8 @@ def full_grid_jobs(tree: Path) -> tuple[int, int]:
     batch = config["batch_size"]
     batch = batch["grid"] if isinstance(batch, dict) else batch  # one size for every job before 268f9cb
     seeds = config["seeds"]["count"]
-    pairs = sum(len(spec["settings"]) * spec.get("seeds", config["seeds"])["count"] // batch for spec in config["scenarios"].values())
-    return seeds, pairs
+    jobs = sum(len(spec["settings"]) * spec.get("seeds", config["seeds"])["count"] // batch for spec in config["scenarios"].values())
+    return seeds, jobs
 
 
 def full_grid_estimate(summary_: dict[str, float], n_seeds: int, grid: tuple[int, int]) -> float:

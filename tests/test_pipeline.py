@@ -133,7 +133,8 @@ def test_dag_of_the_full_configuration() -> None:
     counts = job_counts(run.stdout)
     config = full_config()
     pairs = sum(len(s["settings"]) for s in config["scenarios"].values())
-    trace_blocks = sum(len(t["settings"]) * len({seed // 10 for seed in t["seeds"]}) for t in config["traces"].values())
+    trace_batch = config["batch_size"]["traces"]
+    trace_blocks = sum(len(t["settings"]) * len({seed // trace_batch for seed in t["seeds"]}) for t in config["traces"].values())
     assert counts["simulate"] == pairs * config["seeds"]["count"] // config["batch_size"]["grid"] == 29
     assert counts["trace"] == trace_blocks == 12
     assert counts["table"] == 6 and counts["summary_table"] == len(config["scenarios"])

@@ -68,6 +68,7 @@ TRACE_RESULT = "results/traces/{scenario}/{setting}/seed{seed}.json"
 KEPT_TRACE = "report/data/traces/{scenario}/{setting}/seed{seed}.npz"
 KEPT_TRACE_RESULT = "report/data/traces/{scenario}/{setting}/seed{seed}.json"
 KEPT_RUN = "report/data/runs/{scenario}/{setting}/seed{seed}.json"
+KEPT_PATTERNS = (KEPT_TRACE, KEPT_TRACE_RESULT, KEPT_RUN)
 
 
 def one_of(names):
@@ -118,7 +119,7 @@ def traced_runs(scenario):
 
 def kept_runs(scenario):
     """(source, committed copy) of every file kept of one scenario's traced runs (keep.smk)."""
-    pairs = [(TRACE, KEPT_TRACE), (TRACE_RESULT, KEPT_TRACE_RESULT), (RUN, KEPT_RUN)]
+    pairs = list(zip((TRACE, TRACE_RESULT, RUN), KEPT_PATTERNS, strict=True))
     return [(source.format(**run), copy.format(**run)) for run in traced_runs(scenario) for source, copy in pairs]
 
 
@@ -278,8 +279,6 @@ def code(*modules):
     """Source files of `arhc` modules, e.g. code("aggregate", "figures/common")."""
     return [repo(f"arhc/{module}.py") for module in dict.fromkeys(modules)]
 
-
-KEPT_PATTERNS = (KEPT_TRACE, KEPT_TRACE_RESULT, KEPT_RUN)
 
 #: Every file the pipeline makes (inputs of `all`, see the Snakefile).
 ALL_PRODUCTS = [
