@@ -23,10 +23,12 @@ configfile: os.path.join(workflow.basedir, "config/config.yaml")
 
 validate(config, "workflow/schemas/config.schema.yaml")
 
-# Jobs already fill the cores: one BLAS/OpenMP/numba thread each (docs/design.md#seed-blocks-code-inputs-and-threads).  Jobs inherit the
-# environment of this process, also when re-parsed on a cluster node.
-for _threads_variable in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS", "NUMBA_NUM_THREADS"):
-    os.environ[_threads_variable] = "1"
+# Jobs already fill the cores: one BLAS/OpenMP/numba thread each (docs/design.md#seed-blocks-code-inputs-and-threads),
+# and the same kernels on every machine (arhc/numerics.py).  Jobs inherit the environment of
+# this process, also when re-parsed on a cluster node.
+from arhc import numerics
+
+numerics.apply()
 # Jobs import `arhc` from this checkout, also in a conda environment (workflow/envs/arhc.yaml);
 # an existing (optional, hence not an `envvars:` requirement) search path is kept after it.
 _search_path = "PYTHONPATH"

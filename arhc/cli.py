@@ -7,16 +7,16 @@ message naming it, and writes no output file.
 from __future__ import annotations
 
 import argparse
-import os
 import signal
 import sys
 from pathlib import Path
 from typing import Sequence
 
-# One BLAS/OpenMP thread, set before numpy loads: results must not depend on the caller's
-# shell (``missions.run_scenario`` also limits libraries already loaded, via threadpoolctl).
-for _variable in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
-    os.environ[_variable] = "1"
+from . import numerics
+
+# Set before numpy loads: results must not depend on the caller's shell or machine
+# (``missions.run_scenario`` also limits the threads of libraries already loaded, via threadpoolctl).
+numerics.apply()
 
 import yaml  # noqa: E402
 

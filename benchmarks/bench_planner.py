@@ -19,10 +19,11 @@ Usage: ``OPENBLAS_NUM_THREADS=1 python benchmarks/bench_planner.py [--instances 
 from __future__ import annotations
 
 import argparse
-import os
 import time
 
-os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+from arhc import numerics  # noqa: E402  (before numpy: one thread, the same kernels as the runs)
+
+numerics.apply()
 
 import numpy as np  # noqa: E402
 

@@ -18,7 +18,9 @@ from __future__ import annotations
 
 import os
 
-os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+from arhc import numerics  # noqa: E402  (before numpy: one thread, the same kernels as the runs)
+
+numerics.apply()
 
 import time  # noqa: E402
 

@@ -27,7 +27,9 @@ import io
 import os
 import pstats
 
-os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+from arhc import numerics  # noqa: E402  (before numpy: one thread, the same kernels as the runs)
+
+numerics.apply()
 
 from arhc import costs, slam
 from arhc.missions import run_scenario

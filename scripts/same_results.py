@@ -16,6 +16,7 @@ import argparse
 import contextlib
 import json
 import os
+import platform
 import subprocess
 import sys
 import tempfile
@@ -24,6 +25,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
+from arhc import numerics  # noqa: E402
 from arhc.results import differences  # noqa: E402
 
 RUNNER = r"""
@@ -46,8 +48,10 @@ SCENARIOS = ["nav-fixed", "nav-mahalanobis", "nav-info", "exploration", "interce
 
 
 def tree_env(tree: Path) -> dict[str, str]:
-    """Environment of a process importing ``arhc`` from ``tree``, with one BLAS thread."""
-    return {**os.environ, "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1", "PYTHONPATH": str(tree)}
+    """Environment of a process importing ``arhc`` from ``tree``, with the runs' numerical
+    environment (``arhc.numerics``: one thread, the same kernels), whatever ``tree`` sets itself."""
+    pinned = numerics.environment(platform.machine(), numerics.cpu_flags())
+    return {**os.environ, **pinned, "PYTHONPATH": str(tree)}
 
 
 @contextlib.contextmanager
