@@ -42,6 +42,7 @@ import time
 from dataclasses import dataclass, replace
 from typing import Callable, NamedTuple
 
+import numba
 import numpy as np
 import scipy.optimize
 from numpy.typing import ArrayLike, NDArray
@@ -59,7 +60,7 @@ from arhc.costs import (
     linearise,
     safety_constraints,
 )
-from arhc.dynamics import rollout, step, wrap_angle
+from arhc.dynamics import _EPS, rollout
 
 BACKENDS = ("slsqp", "slsqp-scipy", "slsqp-fd", "scp")
 #: How each SLSQP backend drives the optimiser (``_solve_slsqp``).
@@ -310,19 +311,45 @@ def swerve_then_pursue(problem: PlanningProblem) -> NDArray[np.float64]:
     heading (eq. 2 moves along ``psi + u Ts / 2``) at the goal within the turn-rate bound.
     """
     n, omega = problem.n_stages, problem.omega_max
-    rates = np.repeat(np.array([1.0, -1.0, 0.5, -0.5, 0.25, -0.25]) * omega, n)
-    durations = np.tile(np.arange(1, n + 1), 6)
-    rates, durations = np.append(rates, 0.0), np.append(durations, 0)
-    poses = np.tile(problem.pose, (len(rates), 1))
-    u = np.empty((len(rates), n))
-    for k in range(n):
-        if problem.goal is not None:
-            bearing = np.arctan2(problem.goal[1] - poses[:, 1], problem.goal[0] - poses[:, 0])
-            pursuit = np.clip(2.0 * wrap_angle(bearing - poses[:, 2]) / problem.ts, -omega, omega)
-        else:
-            pursuit = np.zeros(len(rates))
-        u[:, k] = np.where(k < durations, rates, pursuit)
-        poses = step(poses, u[:, k], problem.speed, problem.ts)
+    rates, durations = _swerve_family(n, omega)
+    goal = np.full(2, np.nan) if problem.goal is None else np.asarray(problem.goal, dtype=float)
+    return _swerve_then_pursue_kernel(problem.pose, goal, rates, durations, n, omega, problem.speed, problem.ts)
+
+
+@functools.lru_cache(maxsize=64)
+def _swerve_family(n_stages: int, omega_max: float) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
+    """Rates and durations of the ``6 N + 1`` swerves (the last: pursuit from the start), read-only."""
+    rates = np.append(np.repeat(np.array([1.0, -1.0, 0.5, -0.5, 0.25, -0.25]) * omega_max, n_stages), 0.0)
+    durations = np.append(np.tile(np.arange(1, n_stages + 1), 6), 0)
+    rates.flags.writeable = durations.flags.writeable = False
+    return rates, durations
+
+
+@numba.njit(cache=True)
+def _swerve_then_pursue_kernel(pose, goal, rates, durations, n_stages, omega, speed, ts):
+    """Each sequence flown stage by stage: its rate while ``k < duration``, then pursuit (``goal``
+    NaN: straight).  The operations of ``dynamics.step`` and ``dynamics.wrap_angle`` on scalars, in
+    their order: the same bits as the numpy form it replaced (vectorised over the sequences, with
+    ~20 array operations per stage it took 10x the time)."""
+    u = np.empty((len(rates), n_stages))
+    for row in range(len(rates)):
+        x, y, psi = pose[0], pose[1], pose[2]
+        for k in range(n_stages):
+            if k < durations[row]:
+                rate = rates[row]
+            elif np.isnan(goal[0]):
+                rate = 0.0
+            else:
+                bearing = np.arctan2(goal[1] - y, goal[0] - x)
+                wrapped = (bearing - psi + np.pi) % (2.0 * np.pi) - np.pi
+                rate = min(max(2.0 * wrapped / ts, -omega), omega)
+            u[row, k] = rate
+            phi = 0.5 * rate * ts
+            arg = np.pi * (phi / np.pi)
+            arg = arg if arg != 0.0 else _EPS
+            chord = speed * ts * (np.sin(arg) / arg)
+            heading = psi + phi
+            x, y, psi = x + chord * np.cos(heading), y + chord * np.sin(heading), psi + 2.0 * phi
     return u
 
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -10,7 +11,7 @@ import pytest
 
 from arhc.costs import CostModel, PlanningProblem, Weights, evaluate, evaluate_batch, mahalanobis_shapes
 from arhc.dynamics import rollout
-from arhc.planner import BACKENDS, candidate_sequences, plan, turn_rate_lattice
+from arhc.planner import BACKENDS, candidate_sequences, plan, swerve_then_pursue, turn_rate_lattice
 
 
 def open_field(goal=(100.0, 80.0), n_stages: int = 10) -> PlanningProblem:
@@ -199,3 +200,25 @@ def test_the_core_driver_takes_scipys_iterates_bit_for_bit() -> None:
         assert core.turn_rates.tobytes() == reference.turn_rates.tobytes()
         assert (core.n_iterations, core.n_evaluations, core.message, core.fallback) == (
             reference.n_iterations, reference.n_evaluations, reference.message, reference.fallback)
+
+
+def test_swerves_hold_their_rate_then_pursue_the_goal() -> None:
+    problem = PlanningProblem(pose=np.array([3.0, -2.0, 0.4]), goal=np.array([120.0, 35.0]), obstacles=np.zeros((0, 2)),
+                              n_stages=8)  # fmt: skip
+    omega, n, ts = problem.omega_max, problem.n_stages, problem.ts
+    u = swerve_then_pursue(problem)
+    assert u.shape == (6 * n + 1, n) and np.all(np.abs(u) <= omega)
+    rates = np.repeat([1.0, -1.0, 0.5, -0.5, 0.25, -0.25], n) * omega
+    durations = np.tile(np.arange(1, n + 1), 6)
+    for row, (rate, m) in enumerate(zip(rates, durations)):
+        assert np.all(u[row, :m] == rate)
+    # Pursuit (the last row from the start): unless clipped, each stage's mid-stage heading
+    # (eq. 2: psi + u Ts / 2) points at the goal from where the stage starts.
+    poses = rollout(problem.pose, u[-1], problem.speed, ts)
+    free = np.abs(u[-1]) < omega
+    aim = np.arctan2(problem.goal[1] - poses[:-1, 1], problem.goal[0] - poses[:-1, 0])
+    assert free.sum() >= n - 1
+    assert np.allclose(np.angle(np.exp(1j * (poses[:-1, 2] + 0.5 * ts * u[-1] - aim)))[free], 0.0, atol=1e-12)
+    # Without a goal the swerves fly straight on after their turn.
+    straight = swerve_then_pursue(replace(problem, goal=None))
+    assert np.all(straight[-1] == 0.0) and np.all(straight[0, 1:] == 0.0)
