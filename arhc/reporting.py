@@ -101,21 +101,22 @@ def job_times(benchmarks: Iterable[str | Path]) -> tuple[pd.DataFrame, dict[str,
         rows.append({"rule": rule, "wall_s": float(record["s"]), "cpu_s": cpu, "start": end - float(record["s"]), "end": end})
     frame = pd.DataFrame(rows, columns=["rule", "wall_s", "cpu_s", "start", "end"])
     per_rule = frame.groupby("rule", sort=False).agg(jobs=("wall_s", "size"), wall_s=("wall_s", "sum"), cpu_s=("cpu_s", "sum")).reset_index()
-    last = last_session(frame)
+    stretch = longest_stretch(frame)
     totals = {
         "jobs": float(len(frame)),
         "missing": float(missing),
         "wall_s": float(frame["wall_s"].sum()),
         "cpu_s": float(frame["cpu_s"].sum()),
         "span_s": float(frame["end"].max() - frame["start"].min()) if len(frame) else float("nan"),
-        "last_jobs": float(len(last)),
-        "last_span_s": float(last["end"].max() - last["start"].min()) if len(last) else float("nan"),
+        "stretch_jobs": float(len(stretch)),
+        "stretch_span_s": float(stretch["end"].max() - stretch["start"].min()) if len(stretch) else float("nan"),
     }
     return per_rule, totals
 
 
-def last_session(jobs: pd.DataFrame, gap_s: float = SESSION_GAP_S) -> pd.DataFrame:
-    """Jobs of the last uninterrupted stretch (approximately the last Snakemake invocation).
+def longest_stretch(jobs: pd.DataFrame, gap_s: float = SESSION_GAP_S) -> pd.DataFrame:
+    """Jobs of the uninterrupted stretch with the most job wall time: the full run, not a later
+    re-run of a few downstream jobs (e.g. after a regression band moved).
 
     A new stretch begins where a job starts more than ``gap_s`` after every earlier job ended.
     """
@@ -124,7 +125,7 @@ def last_session(jobs: pd.DataFrame, gap_s: float = SESSION_GAP_S) -> pd.DataFra
     ordered = jobs.sort_values("start").reset_index(drop=True)
     previous_end = ordered["end"].cummax().shift(fill_value=-math.inf)
     stretch = (ordered["start"] > previous_end + gap_s).cumsum()
-    return ordered[stretch == stretch.iloc[-1]]
+    return ordered[stretch == ordered.groupby(stretch)["wall_s"].sum().idxmax()]
 
 
 # -- sections --------------------------------------------------------------------------------
@@ -324,9 +325,9 @@ def environment_section(config: Mapping[str, Any], benchmarks: Iterable[str | Pa
     out.append(
         f"**Time.** {int(totals['jobs'])} jobs behind this report took {totals['wall_s']:.0f} s of job wall time and "
         f"{totals['cpu_s']:.0f} s of CPU; from the first job's start to the last job's end {totals['span_s']:.0f} s "
-        f"({totals['span_s'] / 60:.1f} min).  The last uninterrupted stretch of jobs (no idle gap over "
-        f"{SESSION_GAP_S:.0f} s, i.e. the last invocation) ran {int(totals['last_jobs'])} jobs in "
-        f"{totals['last_span_s']:.0f} s of wall time ({totals['last_span_s'] / 60:.1f} min)."
+        f"({totals['span_s'] / 60:.1f} min).  The longest uninterrupted stretch of jobs (no idle gap over "
+        f"{SESSION_GAP_S:.0f} s: the full run, without later re-runs of a few jobs) ran {int(totals['stretch_jobs'])} jobs in "
+        f"{totals['stretch_span_s']:.0f} s of wall time ({totals['stretch_span_s'] / 60:.1f} min)."
         + (f" {int(totals['missing'])} jobs have no benchmark record." if totals["missing"] else "")
         + "\n"
     )

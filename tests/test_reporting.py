@@ -7,13 +7,13 @@ import pandas as pd
 from arhc import reporting
 
 
-def test_last_session_splits_at_idle_gaps() -> None:
+def test_the_longest_stretch_splits_at_idle_gaps_and_skips_a_later_small_rerun() -> None:
     jobs = pd.DataFrame(
-        {"start": [0.0, 5.0, 500.0, 510.0, 505.0], "end": [10.0, 20.0, 520.0, 530.0, 600.0], "wall_s": 1.0, "cpu_s": 1.0, "rule": "r"}
+        {"start": [0.0, 5.0, 500.0, 510.0, 505.0, 2000.0], "end": [10.0, 20.0, 520.0, 530.0, 600.0, 2001.0], "rule": "r"}
     )
-    last = reporting.last_session(jobs, gap_s=60.0)
-    assert sorted(last["start"]) == [500.0, 505.0, 510.0]
-    assert len(reporting.last_session(jobs, gap_s=1000.0)) == 5
+    jobs["wall_s"] = jobs["end"] - jobs["start"]
+    assert sorted(reporting.longest_stretch(jobs, gap_s=60.0)["start"]) == [500.0, 505.0, 510.0]
+    assert len(reporting.longest_stretch(jobs, gap_s=2000.0)) == 6
 
 
 def test_job_times_from_benchmark_files(tmp_path) -> None:
