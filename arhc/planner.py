@@ -38,13 +38,14 @@ better (by ``J``) of the initial guess and the optimiser's last iterate.
 from __future__ import annotations
 
 import functools
+import importlib.machinery
+import importlib.util
 import time
 from dataclasses import dataclass, replace
 from typing import Callable, NamedTuple
 
 import numba
 import numpy as np
-import scipy.optimize
 from numpy.typing import ArrayLike, NDArray
 
 from arhc.costs import (
@@ -411,6 +412,8 @@ def _solve_slsqp(
         if driver == "core":
             x, mode, iterations = _slsqp_core(at, initial, model.omega_max, len(stage) > 0, max_iterations, tolerance)
             return Solve(x, mode == 0, iterations, last[2], SLSQP_EXIT_MODES.get(mode, f"exit mode {mode}"))
+        import scipy.optimize  # here: the default driver needs only the compiled step (~0.7 s of imports per job)
+
         analytic = driver == "scipy"
         barrier = {"type": "ineq", "fun": lambda u: at(u)[2], **({"jac": lambda u: at(u)[3]} if analytic else {})}
         result = scipy.optimize.minimize(
@@ -460,8 +463,7 @@ def _slsqp_core(
     scipy is pinned for this private interface).  Returns the last iterate, the exit mode
     (0 converged) and the iterations.
     """
-    from scipy.optimize._slsqplib import slsqp
-
+    slsqp = _compiled_slsqp_step()
     n = len(initial)
     lo, hi = np.full(n, -float(omega_max)), np.full(n, float(omega_max))
     x = np.clip(np.asarray(initial, dtype=np.float64).reshape(-1), lo, hi)
@@ -495,6 +497,22 @@ def _slsqp_core(
         else:
             break
     return np.asarray(x, dtype=float), int(state["mode"]), int(state["iter"])
+
+
+@functools.cache
+def _compiled_slsqp_step() -> Callable[..., None]:
+    """``scipy.optimize._slsqplib.slsqp``, loaded from its file: importing it by name would run
+    ``scipy.optimize``'s ``__init__``, which imports all of scipy.optimize and scipy.linalg (0.7 s
+    of a job's 1.5 s start-up on a 2026 EPYC core) for one compiled function that needs only numpy."""
+    name = "scipy.optimize._slsqplib"
+    scipy_root = importlib.util.find_spec("scipy").submodule_search_locations[0]
+    path = importlib.machinery.FileFinder(f"{scipy_root}/optimize", (importlib.machinery.ExtensionFileLoader,
+                                          importlib.machinery.EXTENSION_SUFFIXES)).find_spec(name)  # fmt: skip
+    if path is None:
+        raise ImportError(f"{name} not found under {scipy_root}/optimize (scipy is pinned: requirements.lock)")
+    module = importlib.util.module_from_spec(path)
+    path.loader.exec_module(module)
+    return module.slsqp
 
 
 class _ConvexSubproblem:

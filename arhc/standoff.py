@@ -28,7 +28,6 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.optimize import minimize
 
 from . import dynamics, horizon
 from .receding import ReplanSchedule
@@ -187,6 +186,8 @@ class StandoffPlanner:
         def g(u):
             calls[0] += 1
             return self.standoff_gap(u, pose, target_now, velocity)
+
+        from scipy.optimize import minimize  # here: only the standoff's jobs need scipy.optimize
 
         res = minimize(f, best, method="SLSQP", bounds=[(-p.omega_max, p.omega_max)] * n,
                        constraints=[{"type": "ineq", "fun": g}], options={"ftol": 1e-10, "maxiter": 60})

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import subprocess
 import sys
 from dataclasses import replace
 from pathlib import Path
@@ -222,3 +223,10 @@ def test_swerves_hold_their_rate_then_pursue_the_goal() -> None:
     # Without a goal the swerves fly straight on after their turn.
     straight = swerve_then_pursue(replace(problem, goal=None))
     assert np.all(straight[-1] == 0.0) and np.all(straight[0, 1:] == 0.0)
+
+
+def test_a_simulation_job_loads_neither_scipy_optimize_nor_cvxpy() -> None:
+    # the default backend needs SLSQP's compiled step only; the other backends import the rest when asked
+    code = "import sys, arhc.missions; print('scipy.optimize' in sys.modules, 'cvxpy' in sys.modules)"
+    loaded = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split()
+    assert loaded == ["False", "False"]
