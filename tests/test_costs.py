@@ -288,3 +288,20 @@ def test_bad_input_names_the_key(overrides: dict, key: str) -> None:
     rng = np.random.default_rng(0)
     with pytest.raises(ValueError, match=key):
         forest_problem(rng, **overrides)
+
+
+@pytest.mark.parametrize(
+    ("shape", "message"),
+    [
+        ([[1.0, 0.2], [0.2 + 1e-6, 1.0]], "symmetric"),
+        ([[1.0, 0.0], [0.0, -1e-3]], "positive definite"),
+        ([[-1.0, 0.0], [0.0, -1.0]], "positive definite"),  # det > 0, but negative definite
+        ([[1.0, 2.0], [2.0, 1.0]], "positive definite"),  # indefinite: eigenvalues 3 and -1
+    ],
+)
+def test_barrier_shapes_must_be_symmetric_positive_definite(shape: list, message: str) -> None:
+    tree = np.array([[20.0, 0.0]])
+    with pytest.raises(ValueError, match=message):
+        PlanningProblem(pose=np.zeros(3), goal=np.array([50.0, 0.0]), obstacles=tree, shapes=np.array([shape]))
+    rounded = np.array([[[2.0, 0.3], [0.3 * (1 + 1e-12), 1.0]]])  # symmetric to rounding: accepted
+    assert PlanningProblem(pose=np.zeros(3), goal=np.array([50.0, 0.0]), obstacles=tree, shapes=rounded).shapes is not None
