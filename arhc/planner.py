@@ -505,13 +505,13 @@ def _compiled_slsqp_step() -> Callable[..., None]:
     ``scipy.optimize``'s ``__init__``, which imports all of scipy.optimize and scipy.linalg (0.7 s
     of a job's 1.5 s start-up on a 2026 EPYC core) for one compiled function that needs only numpy."""
     name = "scipy.optimize._slsqplib"
-    scipy_root = importlib.util.find_spec("scipy").submodule_search_locations[0]
-    path = importlib.machinery.FileFinder(f"{scipy_root}/optimize", (importlib.machinery.ExtensionFileLoader,
-                                          importlib.machinery.EXTENSION_SUFFIXES)).find_spec(name)  # fmt: skip
-    if path is None:
-        raise ImportError(f"{name} not found under {scipy_root}/optimize (scipy is pinned: requirements.lock)")
-    module = importlib.util.module_from_spec(path)
-    path.loader.exec_module(module)
+    folder = f"{importlib.util.find_spec('scipy').submodule_search_locations[0]}/optimize"
+    extensions = (importlib.machinery.ExtensionFileLoader, importlib.machinery.EXTENSION_SUFFIXES)
+    spec = importlib.machinery.FileFinder(folder, extensions).find_spec(name)
+    if spec is None:
+        raise ImportError(f"{name} not found in {folder} (scipy is pinned: requirements.lock)")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
     return module.slsqp
 
 
