@@ -7,10 +7,11 @@ message naming it, and writes no output file.
 from __future__ import annotations
 
 import argparse
+import os
 import signal
 import sys
 from pathlib import Path
-from typing import Sequence
+from typing import NoReturn, Sequence
 
 from . import numerics
 
@@ -110,5 +111,23 @@ def _fig4(out_dir: Path) -> int:
     return 0
 
 
+def entry_point() -> NoReturn:
+    """The ``arhc`` command: :func:`main`'s status as the process's; after a Ctrl-C the process
+    ends by SIGINT itself, as Python does on an uncaught one.
+
+    A calling shell or make then sees the interrupt (and a script around it stops), and the status
+    does not depend on where the signal landed: a Ctrl-C caught after it passed through code that
+    Python runs from C (Cython's module set-up, in the lazy imports of a run's first steps) makes
+    Python end by SIGINT at exit anyway.
+    """
+    status = main()
+    if status == 128 + signal.SIGINT:
+        sys.stdout.flush()
+        sys.stderr.flush()
+        signal.signal(signal.SIGINT, signal.SIG_DFL)
+        os.kill(os.getpid(), signal.SIGINT)
+    sys.exit(status)
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    entry_point()

@@ -168,7 +168,8 @@ def test_an_interrupted_run_leaves_nothing(tmp_path: Path, interrupt: signal.Sig
     time.sleep(0.2)
     process.send_signal(interrupt)
     _, err = process.communicate(timeout=60)
-    assert process.returncode == 128 + interrupt, err
+    # SIGINT: the process ends by the signal (cli.entry_point), as Python does; SIGTERM: status 128 + 15
+    assert process.returncode == (-interrupt if interrupt == signal.SIGINT else 128 + interrupt), err
     assert left_behind(tmp_path) == []
 
 
