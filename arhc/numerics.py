@@ -21,6 +21,8 @@ import os
 import platform
 from pathlib import Path
 
+#: ``platform.machine()`` of the machines whose kernels are pinned.
+X86_64 = ("x86_64", "amd64")
 SINGLE_THREAD = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS", "NUMBA_NUM_THREADS")
 #: OpenBLAS kernels of every AVX2 + FMA CPU.
 OPENBLAS_CORETYPE = "Haswell"
@@ -42,13 +44,18 @@ def cpu_flags(cpuinfo: Path = Path("/proc/cpuinfo")) -> set[str]:
 def environment(machine: str, flags: set[str]) -> dict[str, str]:
     """The variables :func:`apply` sets on a machine of this architecture and CPU flags."""
     variables = {name: "1" for name in SINGLE_THREAD}
-    if machine.lower() in ("x86_64", "amd64"):
+    if machine.lower() in X86_64:
         variables["NPY_DISABLE_CPU_FEATURES"] = NUMPY_AVX512_TARGETS
         if {"avx2", "fma"} <= flags:
             variables["OPENBLAS_CORETYPE"] = OPENBLAS_CORETYPE
     return variables
 
 
+def here() -> dict[str, str]:
+    """:func:`environment` of this machine."""
+    return environment(platform.machine(), cpu_flags())
+
+
 def apply() -> None:
     """Set the environment of this process (and of the processes it starts)."""
-    os.environ.update(environment(platform.machine(), cpu_flags()))
+    os.environ.update(here())

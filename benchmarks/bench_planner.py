@@ -21,7 +21,7 @@ from __future__ import annotations
 import argparse
 import time
 
-from arhc import numerics  # noqa: E402  (before numpy: one thread, the same kernels as the runs)
+from arhc import numerics  # before numpy: one thread, the same kernels as the runs
 
 numerics.apply()
 

@@ -27,7 +27,7 @@ import io
 import os
 import pstats
 
-from arhc import numerics  # noqa: E402  (before numpy: one thread, the same kernels as the runs)
+from arhc import numerics  # before numpy: one thread, the same kernels as the runs
 
 numerics.apply()
 

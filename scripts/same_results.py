@@ -16,7 +16,6 @@ import argparse
 import contextlib
 import json
 import os
-import platform
 import subprocess
 import sys
 import tempfile
@@ -50,8 +49,7 @@ SCENARIOS = ["nav-fixed", "nav-mahalanobis", "nav-info", "exploration", "interce
 def tree_env(tree: Path) -> dict[str, str]:
     """Environment of a process importing ``arhc`` from ``tree``, with the runs' numerical
     environment (``arhc.numerics``: one thread, the same kernels), whatever ``tree`` sets itself."""
-    pinned = numerics.environment(platform.machine(), numerics.cpu_flags())
-    return {**os.environ, **pinned, "PYTHONPATH": str(tree)}
+    return {**os.environ, **numerics.here(), "PYTHONPATH": str(tree)}
 
 
 @contextlib.contextmanager

@@ -31,7 +31,7 @@ def test_cpu_flags_are_read_from_cpuinfo(tmp_path: Path) -> None:
     assert numerics.cpu_flags(tmp_path / "missing") == set()
 
 
-@pytest.mark.skipif(platform.machine().lower() not in ("x86_64", "amd64"), reason="x86-64 pins only")
+@pytest.mark.skipif(platform.machine().lower() not in numerics.X86_64, reason="x86-64 pins only")
 def test_the_libraries_loaded_here_run_the_pinned_kernels() -> None:
     # tests/conftest.py applied the environment before numpy loaded, as the CLI and the Snakefile do
     from numpy._core._multiarray_umath import __cpu_features__
