@@ -1,9 +1,29 @@
 #!/usr/bin/env bash
 # Create .venv (if missing) and install the project with every dependency pinned by requirements.lock.
+# Extras: `test`, or those EXTRAS names (comma-separated: EXTRAS=test,slurm).  A stamp in .venv
+# records what was installed from which pyproject.toml and requirements.lock; when it already
+# covers the request, pip does not run, so a second call is instant and never rewrites the
+# environment under a process that is using it (.ci/run runs the SLURM check beside the tests).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PYTHON=${PYTHON:-python3}
 if [ ! -x .venv/bin/python ]; then
   "$PYTHON" -m venv .venv
 fi
-.venv/bin/python -m pip install --quiet --disable-pip-version-check -c requirements.lock -e ".[test]"
+stamp=.venv/arhc-installed
+sources=$(cat pyproject.toml requirements.lock | sha256sum | cut -d' ' -f1)
+IFS=, read -ra extras <<<"${EXTRAS:-test}"
+covered() {
+  [ "$(head -n 1 "$stamp" 2>/dev/null)" = "$sources" ] || return 1
+  local extra
+  for extra in "${extras[@]}"; do
+    grep -qx "$extra" <(tail -n +2 "$stamp") || return 1
+  done
+}
+if ! covered; then
+  [ "$(head -n 1 "$stamp" 2>/dev/null)" != "$sources" ] || extras+=($(tail -n +2 "$stamp"))   # keep what is there
+  rm -f "$stamp"
+  .venv/bin/python -m pip install --quiet --disable-pip-version-check -c requirements.lock \
+    -e ".[$(IFS=,; echo "${extras[*]}")]"
+  { echo "$sources"; printf '%s\n' "${extras[@]}" | sort -u; } >"$stamp"
+fi

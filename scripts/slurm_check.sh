@@ -1,16 +1,17 @@
 #!/usr/bin/env bash
 # Real-SLURM check of workflow/profiles/slurm: start a one-node SLURM on this machine, run a small
-# target of config/ci.yaml through the profile and locally (default profile), and compare the
-# per-seed result JSONs apart from timing keys.  Both runs use scratch copies of the tracked files;
-# the cluster's key, state and logs live in a temporary directory, its configuration in
-# /etc/slurm/slurm.conf while it runs.  Needs root and apt-get (Debian/Ubuntu); skips otherwise.
-# Uses .venv (scripts/setup.sh) and adds the `slurm` extra to it when missing.
+# target of config/ci.yaml through the profile in a scratch copy of the tracked files, and compare
+# its results with the committed full run's, row by row (runs are deterministic, so they must be
+# equal; scripts/same_as_committed.py).  The cluster's key, state and logs live in a temporary
+# directory, its configuration in /etc/slurm/slurm.conf while it runs.  Needs root and apt-get
+# (Debian/Ubuntu); skips otherwise.  Uses .venv (scripts/setup.sh) with the `slurm` extra.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 [ "$(id -u)" = 0 ] || { echo "slurm check: skipped (needs root to install and run SLURM)"; exit 0; }
 command -v apt-get >/dev/null || { echo "slurm check: skipped (no apt-get)"; exit 0; }
 export PATH="$PWD/.venv/bin:$PATH" OPENBLAS_NUM_THREADS=1
-target=report/tables/table6.md   # 8 intercept simulations, their aggregate and Table 6: 10 jobs
+# 8 intercept simulations, their aggregate, its committed copy and Table 6: 11 jobs
+targets=(report/tables/table6.md report/data/intercept/legs.csv)
 
 packages=(munge slurmctld slurmd slurm-client)
 if [ "$(dpkg-query -W -f='${Status}\n' "${packages[@]}" 2>/dev/null | grep -c ' installed$')" != "${#packages[@]}" ]; then
@@ -18,7 +19,7 @@ if [ "$(dpkg-query -W -f='${Status}\n' "${packages[@]}" 2>/dev/null | grep -c ' 
   apt-get update -qq
   apt-get install -y -qq --no-install-recommends "${packages[@]}" >/dev/null
 fi
-python -c 'import snakemake_executor_plugin_slurm' 2>/dev/null || python -m pip install -q -c requirements.lock -e '.[slurm]'
+EXTRAS=test,slurm bash scripts/setup.sh
 
 # The default path: the jobstep plugin drops SLURM_CONF from the environment of the job's srun.
 conf=/etc/slurm/slurm.conf
@@ -90,36 +91,15 @@ daemon slurmctld -D
 daemon slurmd -D -N localhost
 timeout 60 bash -c 'until sinfo -h -o %t 2>/dev/null | grep -qx idle; do sleep 1; done'
 
-# run DIR PROFILE [ARGS...]: the target in a fresh copy of the tracked files.  A hung run fails
-# after 300 s (-k: on SIGTERM snakemake still waits for the jobs it submitted); --foreground keeps
-# snakemake in the script's process group.
-run() {
-  mkdir "$1"
-  git ls-files -z | xargs -0 cp --parents -t "$1"
-  (cd "$1" && timeout --foreground -k 10 300 snakemake --profile "workflow/profiles/$2" "$target" "${@:3}" --configfile config/ci.yaml)
-}
-# First status poll after 5 s instead of 40 s: only for this test, the profile keeps the default.
-run "$tmp/slurm" slurm --slurm-init-seconds-before-status-checks=5
+# The target in a fresh copy of the tracked files.  A hung run fails after 300 s (-k: on SIGTERM
+# snakemake still waits for the jobs it submitted); --foreground keeps snakemake in the script's
+# process group.  The first status poll after 5 s instead of 40 s: only for this test, the profile
+# keeps the default.
+mkdir "$tmp/slurm"
+git ls-files -z | xargs -0 cp --parents -t "$tmp/slurm"
+(cd "$tmp/slurm" && timeout --foreground -k 10 300 snakemake --profile workflow/profiles/slurm "${targets[@]}" \
+  --slurm-init-seconds-before-status-checks=5 --configfile config/ci.yaml)
 jobs=$(squeue -h -t COMPLETED -o %i | wc -l)   # finished jobs stay listed for MinJobAge (300 s)
 [ "$jobs" -gt 0 ] || { echo "no job ran through SLURM"; exit 1; }
 echo "SLURM: $jobs jobs completed"
-run "$tmp/local" default
-
-python -B - "$tmp/slurm/output/ci/results/runs" "$tmp/local/output/ci/results/runs" <<'EOF'
-import json, sys
-from pathlib import Path
-sys.path.insert(0, ".")
-from arhc.results import differences
-slurm, local = map(Path, sys.argv[1:])
-files = sorted(path.relative_to(local) for path in local.rglob("*.json"))
-if not files or files != sorted(path.relative_to(slurm) for path in slurm.rglob("*.json")):
-    sys.exit("the two runs wrote different result files")
-different = 0
-for name in files:
-    found = differences(json.loads((local / name).read_text()), json.loads((slurm / name).read_text()), str(name))
-    different += bool(found)
-    for line in found[:10]:
-        print(line)
-print(f"{len(files) - different} of {len(files)} result JSONs identical under SLURM and locally (timing keys aside)")
-sys.exit(1 if different else 0)
-EOF
+python -B scripts/same_as_committed.py "$tmp/slurm/output/ci/report/data" report/data
