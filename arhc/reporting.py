@@ -46,13 +46,26 @@ def software_versions() -> dict[str, str]:
             versions[package] = metadata.version(package)
         except metadata.PackageNotFoundError:
             versions[package] = "not installed"
-    try:
-        versions["git"] = subprocess.run(
-            ["git", "describe", "--always", "--dirty"], capture_output=True, text=True, check=True, timeout=10
-        ).stdout.strip()
-    except (OSError, subprocess.SubprocessError):
-        versions["git"] = "unknown"
+    versions["git"] = code_revision()
     return versions
+
+
+def code_revision() -> str:
+    """``git describe`` of the checkout, ``-dirty`` when a tracked file outside ``report/`` differs.
+
+    The full run writes its committed outputs into ``report/`` before the report is written, so
+    ``git describe --dirty`` would call every regenerated report dirty; what the label must tell
+    is whether the code, the configuration or the paper's values differed from the revision.
+    """
+
+    def git(*args: str) -> str:
+        return subprocess.run(["git", *args], capture_output=True, text=True, check=True, timeout=10).stdout.strip()
+
+    try:
+        changed = git("status", "--porcelain", "--untracked-files=no", "--", ":(top)", ":(top,exclude)report")
+        return git("describe", "--always") + ("-dirty" if changed else "")
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
 
 
 def _proc_field(path: str, key: str) -> str | None:

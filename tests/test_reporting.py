@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import subprocess
+
 import pandas as pd
 
 from arhc import reporting
@@ -82,3 +84,23 @@ def test_index_lines_stay_readable(tmp_path) -> None:
     text = write_sample_index(tmp_path, words=60)
     assert "r r r" in text and "q q q" in text
     assert max(map(len, text.splitlines())) <= 400
+
+
+def test_the_revision_is_dirty_for_changed_code_not_for_regenerated_report_files(tmp_path, monkeypatch) -> None:
+    def git(*args: str) -> None:
+        subprocess.run(["git", "-c", "user.name=t", "-c", "user.email=t@t", *args], cwd=tmp_path, check=True, capture_output=True)
+
+    (tmp_path / "report").mkdir()
+    (tmp_path / "report/index.md").write_text("old\n")
+    (tmp_path / "code.py").write_text("x = 1\n")
+    git("init", "-q")
+    git("add", ".")
+    git("commit", "-qm", "first")
+    monkeypatch.chdir(tmp_path / "report")  # the pipeline runs below the root: the rule holds from anywhere
+    clean = reporting.code_revision()
+    assert clean and not clean.endswith("-dirty")
+    (tmp_path / "report/index.md").write_text("regenerated\n")
+    (tmp_path / "untracked.txt").write_text("scratch\n")
+    assert reporting.code_revision() == clean
+    (tmp_path / "code.py").write_text("x = 2\n")
+    assert reporting.code_revision() == f"{clean}-dirty"
