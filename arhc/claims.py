@@ -93,6 +93,8 @@ class Evidence:
     fig04: pd.DataFrame | None = None
     cap_times: Mapping[str, NDArray[np.float64]] | None = None
     traces: list[TracedRun] = field(default_factory=list)
+    # legs by (scenario, setting, leg), each indexed by seed, built once for the ``legs`` it is of
+    _groups: tuple[pd.DataFrame, dict[tuple, pd.DataFrame]] | None = field(default=None, init=False, repr=False, compare=False)
 
     @classmethod
     def load(
@@ -122,12 +124,17 @@ class Evidence:
 
     def paired(self, columns: Iterable[tuple[str, str, str, str]]) -> pd.DataFrame | None:
         """Seeds x ``(scenario, setting, leg, metric)`` columns, seeds present in all (None if any is missing)."""
+        if self._groups is None or self._groups[0] is not self.legs:
+            # one grouping instead of three comparisons of the whole frame per column: a claims
+            # job asks for ~10^3 columns
+            groups = self.legs.groupby(["scenario", "setting", "leg"], sort=False)
+            self._groups = (self.legs, {key: rows.set_index("seed") for key, rows in groups})
         series = []
         for scenario, setting, leg, metric in columns:
-            rows = self.legs[(self.legs["scenario"] == scenario) & (self.legs["setting"] == setting) & (self.legs["leg"] == leg)]
-            if rows.empty or metric not in rows.columns:
+            rows = self._groups[1].get((scenario, setting, leg))
+            if rows is None or metric not in rows.columns:
                 return None
-            series.append(rows.set_index("seed")[metric].astype(float).rename(f"{scenario}/{setting}/{leg}/{metric}"))
+            series.append(rows[metric].astype(float).rename(f"{scenario}/{setting}/{leg}/{metric}"))
         return pd.concat(series, axis=1, join="inner").dropna().sort_index()
 
     def traced(self, scenario: str) -> list[TracedRun]:
