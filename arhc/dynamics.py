@@ -11,14 +11,15 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-_EPS = float(np.finfo(np.float64).eps)
+#: The argument :func:`sinc` evaluates in place of 0, as ``np.sinc`` does (so sinc(0) is 1 to rounding).
+SINC_ZERO_ARGUMENT = float(np.finfo(np.float64).eps)
 
 
 def sinc(x: ArrayLike) -> NDArray[np.float64]:
     """Unnormalised sine cardinal ``sin(x)/x`` with ``sinc(0) = 1`` (eq. 3; the paper prints 0, a typo)."""
     # np.sinc(x / pi) written out, operation for operation (it multiplies back by pi and puts eps at 0)
     scaled = np.pi * (np.asarray(x, dtype=float) / np.pi)
-    safe = np.where(scaled, scaled, _EPS)
+    safe = np.where(scaled, scaled, SINC_ZERO_ARGUMENT)
     return np.sin(safe) / safe
 
 
@@ -45,7 +46,7 @@ def _step_one(pose: NDArray[np.float64], turn_rate: float, speed: float, dt: flo
     x, y, psi = pose.tolist()
     phi = 0.5 * turn_rate * dt
     arg = np.pi * (phi / np.pi)
-    arg = arg if arg else _EPS
+    arg = arg if arg else SINC_ZERO_ARGUMENT
     chord = speed * dt * (np.sin(arg) / arg)
     heading = psi + phi
     return np.array([x + chord * np.cos(heading), y + chord * np.sin(heading), psi + 2.0 * phi])

@@ -61,7 +61,7 @@ from arhc.costs import (
     linearise,
     safety_constraints,
 )
-from arhc.dynamics import _EPS, rollout
+from arhc.dynamics import SINC_ZERO_ARGUMENT, rollout
 
 BACKENDS = ("slsqp", "slsqp-scipy", "slsqp-fd", "scp")
 #: How each SLSQP backend drives the optimiser (``_solve_slsqp``).
@@ -347,7 +347,7 @@ def _swerve_then_pursue_kernel(pose, goal, rates, durations, n_stages, omega, sp
             u[row, k] = rate
             phi = 0.5 * rate * ts
             arg = np.pi * (phi / np.pi)
-            arg = arg if arg != 0.0 else _EPS
+            arg = arg if arg != 0.0 else SINC_ZERO_ARGUMENT
             chord = speed * ts * (np.sin(arg) / arg)
             heading = psi + phi
             x, y, psi = x + chord * np.cos(heading), y + chord * np.sin(heading), psi + 2.0 * phi
