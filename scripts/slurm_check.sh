@@ -10,8 +10,10 @@ cd "$(dirname "$0")/.."
 [ "$(id -u)" = 0 ] || { echo "slurm check: skipped (needs root to install and run SLURM)"; exit 0; }
 command -v apt-get >/dev/null || { echo "slurm check: skipped (no apt-get)"; exit 0; }
 export PATH="$PWD/.venv/bin:$PATH" OPENBLAS_NUM_THREADS=1
-# 8 intercept simulations, their aggregate, its committed copy and Table 6: 11 jobs
-targets=(report/tables/table6.md report/data/intercept/legs.csv)
+# The intercept aggregate's committed copy on one seed: 4 simulations and their aggregate through
+# SLURM, the copy on this host (a local rule).  Few jobs, as each SLURM job parses the workflow
+# again and waits for the plugin's next status poll.
+target=report/data/intercept/legs.csv
 
 packages=(munge slurmctld slurmd slurm-client)
 if [ "$(dpkg-query -W -f='${Status}\n' "${packages[@]}" 2>/dev/null | grep -c ' installed$')" != "${#packages[@]}" ]; then
@@ -97,9 +99,10 @@ timeout 60 bash -c 'until sinfo -h -o %t 2>/dev/null | grep -qx idle; do sleep 1
 # keeps the default.
 mkdir "$tmp/slurm"
 git ls-files -z | xargs -0 cp --parents -t "$tmp/slurm"
-(cd "$tmp/slurm" && timeout --foreground -k 10 300 snakemake --profile workflow/profiles/slurm "${targets[@]}" \
-  --slurm-init-seconds-before-status-checks=5 --configfile config/ci.yaml)
+echo "seeds: {first: 0, count: 1}" >"$tmp/one-seed.yaml"
+(cd "$tmp/slurm" && timeout --foreground -k 10 300 snakemake --profile workflow/profiles/slurm "$target" \
+  --slurm-init-seconds-before-status-checks=5 --configfile config/ci.yaml "$tmp/one-seed.yaml")
 jobs=$(squeue -h -t COMPLETED -o %i | wc -l)   # finished jobs stay listed for MinJobAge (300 s)
-[ "$jobs" -gt 0 ] || { echo "no job ran through SLURM"; exit 1; }
+[ "$jobs" = 5 ] || { echo "$jobs jobs ran through SLURM, not the 4 simulations and their aggregate"; exit 1; }
 echo "SLURM: $jobs jobs completed"
 python -B scripts/same_as_committed.py "$tmp/slurm/output/ci/report/data" report/data

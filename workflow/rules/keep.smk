@@ -17,6 +17,7 @@ rule keep_aggregate:
         "logs/keep/{scenario}/{name}.log",
     wildcard_constraints:
         name=r"legs\.csv|params\.json",
+    localrule: True  # a one-line copy: on a cluster, not worth a queued job
     conda:
         CONDA_ENV
     message:
@@ -38,6 +39,7 @@ for scenario in config["traces"]:
             [copy for _, copy in kept_runs(scenario)],
         log:
             f"logs/keep/runs-{scenario}.log",
+        localrule: True  # a one-line copy: on a cluster, not worth a queued job
         conda:
             CONDA_ENV
         message:

@@ -126,6 +126,7 @@ rule keep_reading_aggregate:
         "logs/keep/readings/{reading}/{scenario}/{name}.log",
     wildcard_constraints:
         name=r"legs\.csv|params\.json",
+    localrule: True  # a one-line copy: on a cluster, not worth a queued job
     conda:
         CONDA_ENV
     message:
@@ -146,6 +147,7 @@ rule keep_readings_report:
         cells="report/data/readings/cells.csv",
     log:
         "logs/keep/readings/report.log",
+    localrule: True  # a one-line copy: on a cluster, not worth a queued job
     conda:
         CONDA_ENV
     message:
