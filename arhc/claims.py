@@ -125,8 +125,8 @@ class Evidence:
     def paired(self, columns: Iterable[tuple[str, str, str, str]]) -> pd.DataFrame | None:
         """Seeds x ``(scenario, setting, leg, metric)`` columns, seeds present in all (None if any is missing)."""
         if self._groups is None or self._groups[0] is not self.legs:
-            # one grouping instead of three comparisons of the whole frame per column: a claims
-            # job asks for ~10^3 columns
+            # one grouping instead of three comparisons of the whole frame per column: one claims
+            # evaluation asks for ~600 columns (in 227 calls)
             groups = self.legs.groupby(["scenario", "setting", "leg"], sort=False)
             self._groups = (self.legs, {key: rows.set_index("seed") for key, rows in groups})
         series = []
