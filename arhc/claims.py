@@ -914,14 +914,19 @@ CLAIMS: tuple[Claim, ...] = (
         "Sec. V.A.2, Fig. 7",
         CrossScenario("cost", NAV_LEGS, FOREST_SETTINGS, "nav-mahalanobis", "nav-fixed"),
     ),
-    Claim(
-        "mahalanobis-outliers-skew",
-        "Cost and compute are more skewed (mean-median gap) with Mahalanobis obstacles, with and without the "
-        "information cost, than with fixed-radius ones.",
-        "The presence of outliers due to this backtracking behavior skews the resulting distributions of computational time "
-        "and final trajectory cost.",
-        "Sec. V.A.2-3, Figs. 7-8",
-        SkewGap(("cost", "comp_s"), NAV_LEGS, FOREST_SETTINGS, ("nav-mahalanobis", "nav-info"), "nav-fixed"),
+    # One claim per compute measure, as for compute-between-short-and-long: judged on CPU seconds
+    # alone, this verdict moved between two runs whose results agreed to the bit.
+    *(
+        Claim(
+            f"mahalanobis-outliers-skew{suffix}",
+            "Cost and compute are more skewed (mean-median gap) with Mahalanobis obstacles, with and without the "
+            f"information cost, than with fixed-radius ones; compute in {words}.",
+            "The presence of outliers due to this backtracking behavior skews the resulting distributions of computational "
+            "time and final trajectory cost.",
+            "Sec. V.A.2-3, Figs. 7-8",
+            SkewGap(("cost", metric), NAV_LEGS, FOREST_SETTINGS, ("nav-mahalanobis", "nav-info"), "nav-fixed"),
+        )
+        for suffix, (metric, words) in COMPUTE_MEASURES.items()
     ),
     Claim(
         "mahalanobis-adaptive-not-always-better",
