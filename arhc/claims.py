@@ -26,6 +26,7 @@ numerical check of the code.  No verdict is written down anywhere but computed h
 
 from __future__ import annotations
 
+import functools
 import math
 from collections import Counter
 from collections.abc import Callable, Iterable, Mapping
@@ -93,8 +94,6 @@ class Evidence:
     fig04: pd.DataFrame | None = None
     cap_times: Mapping[str, NDArray[np.float64]] | None = None
     traces: list[TracedRun] = field(default_factory=list)
-    # legs by (scenario, setting, leg), each indexed by seed, built once for the ``legs`` it is of
-    _groups: tuple[pd.DataFrame, dict[tuple, pd.DataFrame]] | None = field(default=None, init=False, repr=False, compare=False)
 
     @classmethod
     def load(
@@ -122,16 +121,18 @@ class Evidence:
             traces=load_traced_runs(traces),
         )
 
+    @functools.cached_property
+    def _legs_by_group(self) -> dict[tuple[str, str, str], pd.DataFrame]:
+        """Legs by (scenario, setting, leg), each indexed by seed: one grouping instead of three
+        comparisons of the whole frame per column (one claims evaluation asks for ~600 columns).
+        The readings build new instances (``dataclasses.replace``), each with its own."""
+        return {key: rows.set_index("seed") for key, rows in self.legs.groupby(["scenario", "setting", "leg"], sort=False)}
+
     def paired(self, columns: Iterable[tuple[str, str, str, str]]) -> pd.DataFrame | None:
         """Seeds x ``(scenario, setting, leg, metric)`` columns, seeds present in all (None if any is missing)."""
-        if self._groups is None or self._groups[0] is not self.legs:
-            # one grouping instead of three comparisons of the whole frame per column: one claims
-            # evaluation asks for ~600 columns (in 227 calls)
-            groups = self.legs.groupby(["scenario", "setting", "leg"], sort=False)
-            self._groups = (self.legs, {key: rows.set_index("seed") for key, rows in groups})
         series = []
         for scenario, setting, leg, metric in columns:
-            rows = self._groups[1].get((scenario, setting, leg))
+            rows = self._legs_by_group.get((scenario, setting, leg))
             if rows is None or metric not in rows.columns:
                 return None
             series.append(rows[metric].astype(float).rename(f"{scenario}/{setting}/{leg}/{metric}"))
