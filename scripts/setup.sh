@@ -13,15 +13,16 @@ fi
 stamp=.venv/arhc-installed
 sources=$(cat pyproject.toml requirements.lock | sha256sum | cut -d' ' -f1)
 IFS=, read -ra extras <<<"${EXTRAS:-test}"
+installed=()   # extras installed from these sources, by the stamp
+{ read -r stamped && [ "$stamped" = "$sources" ] && mapfile -t installed; } 2>/dev/null <"$stamp" || true
 covered() {
-  [ "$(head -n 1 "$stamp" 2>/dev/null)" = "$sources" ] || return 1
   local extra
   for extra in "${extras[@]}"; do
-    grep -qx "$extra" <(tail -n +2 "$stamp") || return 1
+    printf '%s\n' "${installed[@]}" | grep -qx "$extra" || return 1
   done
 }
 if ! covered; then
-  [ "$(head -n 1 "$stamp" 2>/dev/null)" != "$sources" ] || extras+=($(tail -n +2 "$stamp"))   # keep what is there
+  extras+=("${installed[@]}")   # keep what is there
   rm -f "$stamp"
   .venv/bin/python -m pip install --quiet --disable-pip-version-check -c requirements.lock \
     -e ".[$(IFS=,; echo "${extras[*]}")]"

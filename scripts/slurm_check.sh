@@ -9,7 +9,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 [ "$(id -u)" = 0 ] || { echo "slurm check: skipped (needs root to install and run SLURM)"; exit 0; }
 command -v apt-get >/dev/null || { echo "slurm check: skipped (no apt-get)"; exit 0; }
-export PATH="$PWD/.venv/bin:$PATH" OPENBLAS_NUM_THREADS=1
+export PATH="$PWD/.venv/bin:$PATH"   # one BLAS thread per job: arhc.numerics
 # The intercept aggregate's committed copy on one seed: 4 simulations and their aggregate through
 # SLURM, the copy on this host (a local rule).  Few jobs, as each SLURM job parses the workflow
 # again and waits for the plugin's next status poll.
