@@ -11,8 +11,12 @@ if (( $# )); then
     run "$@"
     exit
 fi
+# A 30 s rate-limit window for the two long calls: Snakemake re-plans once per window for every job
+# finished so far (workflow/profiles/default/config.yaml), and a few hundred jobs finish here; the
+# cost is at most 30 s at the end of each call.
+long=(--max-jobs-per-timespan 3000/30s)
 start=$SECONDS
-run grid
+run "${long[@]}" grid
 echo "main grid (tables, figures, claims): $(( SECONDS - start )) s"
-run
+run "${long[@]}"
 echo "whole pipeline (with the readings and report/index.md): $(( SECONDS - start )) s"
