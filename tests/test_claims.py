@@ -180,6 +180,29 @@ def test_cross_scenario_and_skew() -> None:
     assert verdict_of(kind, Evidence(frame(rows), PAPER)) == FAILS
 
 
+def test_the_skew_claim_is_judged_on_each_compute_measure() -> None:
+    """CPU seconds skewed by Mahalanobis obstacles, the work counts not: only the CPU-second claim holds."""
+    rng = np.random.default_rng(6)
+    symmetric = {metric: rng.normal(100.0, 2.0, size=60) for metric in ("cost", "comp_s", "evaluations", "stage_evaluations")}
+    skewed = {metric: values.copy() for metric, values in symmetric.items()}
+    for metric in ("cost", "comp_s"):
+        skewed[metric][:6] += 80.0
+    rows = []
+    for scenario, values in (("nav-fixed", symmetric), ("nav-mahalanobis", skewed), ("nav-info", skewed)):
+        for setting in claims.FOREST_SETTINGS:
+            for leg in claims.NAV_LEGS:
+                rows += [{"scenario": scenario, "setting": setting, "seed": seed, "leg": leg, **{m: v[seed] for m, v in values.items()}}
+                         for seed in range(60)]  # fmt: skip
+    chosen = [claim for claim in claims.CLAIMS if claim.id.startswith("mahalanobis-outliers-skew")]
+    result = claims.evaluate(Evidence(frame(rows), PAPER), BOOT, chosen, **THRESHOLDS)
+    verdicts = result[result.level == "claim"].set_index("claim").verdict.to_dict()
+    assert verdicts == {
+        "mahalanobis-outliers-skew": HOLDS,
+        "mahalanobis-outliers-skew/evaluations": FAILS,
+        "mahalanobis-outliers-skew/stage-evaluations": FAILS,
+    }
+
+
 def test_threshold_uses_configured_value() -> None:
     ev = Evidence(frame(paired_legs("intercept", {"Case1": np.full(20, 3.0) + np.arange(20) * 0.01}, "cap_m", "intercept")), PAPER)
     kind = claims.Threshold("intercept", "Case1", "intercept", "cap_m", "median", "intercept_cap_m", below=True)
