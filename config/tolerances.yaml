@@ -88,7 +88,7 @@ table2:
         10 stages than at 3, while Short re-plans 3.3x as often (control horizon 0.3 s vs 1 s);
         fmincon with finite-difference gradients does work proportional to the number of
         stages.  CPU seconds of this implementation therefore cannot test the paper's compute
-        ratios (a machine-independent count of work is the planned fix).
+        ratios; the work counted (evals_*_ratio, stage_evals_*_ratio, machine-independent) can.
   comp_back_ratio:
     kind: deviates
     principle: {kind: factor, tol: 2.0}
