@@ -775,7 +775,7 @@ def _between(scenario: str, metric: str = "comp_s") -> Order:
 #: CPU seconds of this implementation, and its work counted (docs/design.md#compute-counted);
 #: stage-evaluations are the measure that corresponds to the paper's Matlab seconds.
 COMPUTE_MEASURES = {
-    "": ("comp_s", "planner CPU seconds"),
+    "": ("comp_s", "planner CPU seconds (they move with the machine and its load; the counts do not)"),
     "/evaluations": ("evaluations", "cost-function evaluations"),
     "/stage-evaluations": ("stage_evaluations", "stage-evaluations (evaluations x stages, the paper's measure)"),
 }
