@@ -38,7 +38,7 @@ _FOREST: dict[str, Param] = {
     "trunk_radius_m": Param(0.5, NON_NEGATIVE),  # assumed: a collision is a true distance below it
     "r_safe_m": Param(4.0, POSITIVE),
     "n_sigma": Param(3.0, POSITIVE),
-    "backend": Param("slsqp", Choice(BACKENDS)),
+    "backend": Param("sqp", Choice(BACKENDS)),
     "random_candidates": Param(128, Count()),  # assumed: random sequences of the initial-guess search (ref. 10 gives no size)
     # assumed: the search also holds a lattice of manoeuvres and swerve-then-pursue sequences
     # ("structured"); "random" is the plain random search of the paper's text
@@ -294,7 +294,7 @@ def run_scenario(
         raise ValueError(f"seed must be a non-negative integer, got {seed!r}")
     p = resolve_params(scenario, params)
     threadpool_limits(1)  # multi-threaded BLAS sums in another order: other bits, other runs
-    warm_up(p.get("backend", "slsqp"))  # keep one-off kernel loading out of the measured compute
+    warm_up(p.get("backend", "sqp"))  # keep one-off kernel loading out of the measured compute
     wall0 = time.perf_counter()
     rngs = seed_streams(SCENARIOS[scenario].family, int(seed))
     fields, trace = SCENARIOS[scenario].simulate(p, setting, rngs, record)

@@ -1,20 +1,27 @@
 """Trajectory optimiser of the ARHC planner: random-search initial guess, then SQP (paper Sec. V).
 
 The paper minimises eq. 6 with Matlab's ``fmincon`` (SQP) from an initial condition found by
-random search.  :func:`plan` does the same with one of four backends behind one interface; all
+random search.  :func:`plan` does the same with one of six backends behind one interface; all
 minimise the same ``J`` (:mod:`arhc.costs`) and report it at the returned plan.
 
-* ``"slsqp"`` -- SLSQP, the counterpart of ``fmincon``.  ``W_safe = 1e10`` as a hinge penalty
-  breaks gradient solvers (docs/design.md#safety-barrier-eqs-10-11-38-39), so the barrier
-  region is posed as inequality constraints ``d^T A d >= r_barrier^2`` at every stage that can
-  reach an obstacle (the exact-penalty equivalent: a feasible plan has ``J_safe = 0``) with
-  analytic Jacobians, and the objective handed to SLSQP is ``J_u + J_nav + J_info``.  Driven by
-  its compiled step without scipy's generic wrapper (:func:`_slsqp_core`): the iterates of
-  ``"slsqp-scipy"``, bit for bit, in about 0.8x the run time.
+``W_safe = 1e10`` as a hinge penalty breaks gradient solvers
+(docs/design.md#safety-barrier-eqs-10-11-38-39), so for the SQP backends the barrier region is
+posed as inequality constraints ``d^T A d >= r_barrier^2`` at every stage that can reach an
+obstacle (the exact-penalty equivalent: a feasible plan has ``J_safe = 0``) with analytic
+Jacobians, and the objective handed to the optimiser is ``J_u + J_nav + J_info``.
+
+* ``"sqp"`` (default) -- SLSQP's method compiled with the cost kernel (:mod:`arhc.sqp`), the
+  counterpart of ``fmincon``: one compiled call per solve.  Not SLSQP's iterates to the bit (its
+  subproblem is solved by another method), but its optimum: the same iterations and evaluations
+  to a few percent on the planner's problems (tests/test_sqp.py, docs/design.md#planner-initial-guess-and-solver).
+* ``"sqp-fd"`` -- the same with gradients and Jacobians by forward differences (what fmincon does
+  by default, ``N`` more evaluations per accepted point): the counterpart of the paper's compute
+  effort, whose cost grows with the number of stages.
+* ``"slsqp"`` -- scipy's SLSQP driven by its compiled step without scipy's generic wrapper
+  (:func:`_slsqp_core`): the iterates of ``"slsqp-scipy"``, bit for bit, in about 0.8x its time.
 * ``"slsqp-scipy"`` -- the same through ``scipy.optimize.minimize(method="SLSQP")``: the reference.
-* ``"slsqp-fd"`` -- the same SLSQP, objective, constraints and starts, with gradients and
-  Jacobians by forward differences (what fmincon does by default): the counterpart of the
-  paper's compute effort, whose cost grows with the number of stages.
+* ``"slsqp-fd"`` -- scipy's SLSQP with forward differences (objective and constraints differenced
+  separately, so ``2 N`` evaluations per point).
 * ``"scp"`` -- sequential convex programming with cvxpy + Clarabel: around the iterate, a
   convex quadratic model of ``J_u + J_nav`` (the exact Hessian, with the barrier multipliers'
   curvature of the Lagrangian, negative eigenvalues clipped), ``J_info`` linearised, the
@@ -48,6 +55,7 @@ import numba
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from arhc import sqp
 from arhc.costs import (
     CostBreakdown,
     CostModel,
@@ -61,9 +69,10 @@ from arhc.costs import (
     linearise,
     safety_constraints,
 )
+from arhc.costs import _constrained_form_kernel  # compiled into the SQP's entry (_minimise_constrained_form)
 from arhc.dynamics import SINC_ZERO_ARGUMENT, rollout
 
-BACKENDS = ("slsqp", "slsqp-scipy", "slsqp-fd", "scp")
+BACKENDS = ("sqp", "sqp-fd", "slsqp", "slsqp-scipy", "slsqp-fd", "scp")
 #: How each SLSQP backend drives the optimiser (``_solve_slsqp``).
 SLSQP_DRIVERS = {"slsqp": "core", "slsqp-scipy": "scipy", "slsqp-fd": "scipy-fd"}
 
@@ -121,7 +130,7 @@ class PlanResult:
 
 def plan(
     problem: PlanningProblem,
-    backend: str = "slsqp",
+    backend: str = "sqp",
     warm_start: ArrayLike | None = None,
     rng: np.random.Generator | None = None,
     n_candidates: int = 128,
@@ -135,7 +144,7 @@ def plan(
     Parameters
     ----------
     problem : the estimated world and weights.
-    backend : ``"slsqp"`` or ``"scp"``.
+    backend : one of ``BACKENDS`` (module docstring).
     warm_start : previous plan already aligned with the current time (the caller drops the
         executed stages); truncated, or padded by repeating its last value, to ``n_stages``.
     rng : source of the random-search candidates; ``None`` means a fixed seed, so the
@@ -179,6 +188,8 @@ def plan(
     for initial in starts:
         if backend in SLSQP_DRIVERS:
             solve = _solve_slsqp(model, initial, max_iterations, tolerance or SLSQP_FTOL, SLSQP_DRIVERS[backend])
+        elif backend in ("sqp", "sqp-fd"):
+            solve = _solve_sqp(model, initial, max_iterations, tolerance or SLSQP_FTOL, backend == "sqp-fd")
         else:
             solve = _solve_scp(model, initial, max_iterations, tolerance or SCP_TOLERANCE)
         iterate, converged, message = solve.iterate, solve.converged, solve.message
@@ -209,7 +220,7 @@ def plan(
 
 
 @functools.cache
-def warm_up(backend: str = "slsqp") -> None:
+def warm_up(backend: str = "sqp") -> None:
     """Plan one small problem so the compiled kernels (numba cache) and solver code are loaded.
 
     Planner CPU time is a measured result (Tables 2, 4): without this, the first re-plan of
@@ -428,6 +439,29 @@ def _solve_slsqp(
     except (ValueError, ArithmeticError) as error:
         return Solve(initial, False, 0, last[2], f"SLSQP raised {error!r}")
     return Solve(np.asarray(result.x, dtype=float), bool(result.success), int(result.nit), last[2], str(result.message))
+
+
+def _solve_sqp(
+    model: CostModel, initial: NDArray[np.float64], max_iterations: int | None, tolerance: float, differences: bool
+) -> Solve:
+    """The compiled SQP of :mod:`arhc.sqp` from ``initial`` on the problem ``_solve_slsqp`` poses."""
+    stage, obstacle = model.reachable_pairs()
+    scale = _curvature_scale(model, initial)
+    form = constrained_form(_without_safety(model), model, stage, obstacle, scale, BARRIER_MARGIN)
+    bound = np.full(len(initial), float(model.omega_max))
+    max_iterations = SLSQP_MAX_ITERATIONS if max_iterations is None else max_iterations
+    x, status, iterations, evaluations = _minimise_constrained_form(
+        form.args, np.asarray(initial, dtype=np.float64), -bound, bound, max_iterations, tolerance, differences
+    )
+    return Solve(x, status == sqp.CONVERGED, iterations, evaluations, sqp.MESSAGES.get(status, f"exit {status}"))
+
+
+@numba.njit(cache=True)
+def _minimise_constrained_form(arguments, initial, lo, hi, max_iterations, tolerance, differences):
+    """``sqp.minimise`` of ``costs.constrained_form``'s kernel.  The kernel is named here rather
+    than passed in from Python: a numba function as an argument of a compiled call is compiled
+    anew in every process (20-30 s here), named inside one it is part of this function's cache."""
+    return sqp.minimise(_constrained_form_kernel, arguments, initial, lo, hi, max_iterations, tolerance, differences)
 
 
 #: SLSQP's exit modes (as scipy words them).

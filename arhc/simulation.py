@@ -62,7 +62,7 @@ class LoopConfig:
     dt: float = 0.05
     ts: float = 0.5
     control_fraction: float = 0.2
-    backend: str = "slsqp"
+    backend: str = "sqp"
     camera: Camera = field(default_factory=Camera)
     imu: Imu = field(default_factory=Imu)
     range_prior: tuple[float, float] | None = None  # None: the SLAM's default (first epoch, edge of view)

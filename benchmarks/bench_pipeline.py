@@ -40,7 +40,7 @@ import arhc.missions
 from arhc.missions import run_scenario, settings
 from arhc.planner import warm_up
 t1 = time.process_time()
-warm_up("slsqp")
+warm_up()  # the tree's default backend
 t2 = time.process_time()
 runs = []
 for scenario in json.loads(sys.argv[2]):

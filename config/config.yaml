@@ -81,13 +81,15 @@ readings:
         range-gauss5:  {first_sight_prior: gaussian, first_sight_range_m: 42.5, first_sight_sigma_m: 5.0}
         range-gauss10: {first_sight_prior: gaussian, first_sight_range_m: 35.0, first_sight_sigma_m: 10.0}
     gradients:
-      default: "analytic gradients and constraint Jacobians (backend slsqp)"
+      default: "analytic gradients and constraint Jacobians (backend sqp)"
       why: >-
         The paper optimises with Matlab's fmincon, whose default gradients are forward finite
         differences: N extra cost evaluations per gradient, so its compute grows with the stages.
+        The same compiled SQP differences objective and constraints at the same N points, as
+        fmincon does.
       scenarios: [nav-fixed]
       alternatives:
-        gradients-fd: {backend: slsqp-fd}
+        gradients-fd: {backend: sqp-fd}
     initial-guess-search:
       default: "128 random sequences beside a 5^4 lattice of manoeuvres and the swerve-then-pursue family"
       why: >-

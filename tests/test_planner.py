@@ -170,14 +170,19 @@ def test_evaluation_count_is_every_call_of_the_cost_function(backend: str, monke
     assert result.n_evaluations == n_candidates + len(calls) + 2 + 1
 
 
-def test_finite_differences_cost_about_one_evaluation_per_stage_more_per_iteration() -> None:
-    """Forward differences need N extra points per gradient (objective and constraints each)."""
+@pytest.mark.parametrize(("exact", "differenced", "points_per_gradient"), [("slsqp", "slsqp-fd", 2), ("sqp", "sqp-fd", 1)])
+def test_finite_differences_cost_about_one_evaluation_per_stage_more_per_iteration(
+    exact: str, differenced: str, points_per_gradient: int
+) -> None:
+    """Forward differences need N extra points per gradient: scipy's SLSQP differences the
+    objective and the constraints separately (2 N), the compiled SQP both at once (N)."""
     problem = PlanningProblem(pose=np.zeros(3), goal=np.array([270.0, 0.0]), obstacles=np.array([[25.0, 0.5]]))
-    analytic = plan(problem, "slsqp", rng=np.random.default_rng(3), n_starts=1)
-    differenced = plan(problem, "slsqp-fd", rng=np.random.default_rng(3), n_starts=1)
-    per_iteration = differenced.n_optimiser_evaluations / differenced.n_iterations
+    analytic = plan(problem, exact, rng=np.random.default_rng(3), n_starts=1)
+    result = plan(problem, differenced, rng=np.random.default_rng(3), n_starts=1)
+    per_iteration = result.n_optimiser_evaluations / result.n_iterations
     assert analytic.n_optimiser_evaluations / analytic.n_iterations < 3
-    assert problem.n_stages <= per_iteration <= 2 * problem.n_stages + 3
+    n = problem.n_stages
+    assert points_per_gradient * n <= per_iteration <= points_per_gradient * n + 3
 
 
 def test_plain_random_search_leaves_out_the_structured_candidates() -> None:
@@ -230,3 +235,14 @@ def test_a_simulation_job_loads_neither_scipy_optimize_nor_cvxpy() -> None:
     code = "import sys, arhc.missions; print('scipy.optimize' in sys.modules, 'cvxpy' in sys.modules)"
     loaded = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split()
     assert loaded == ["False", "False"]
+
+
+def test_the_compiled_solver_is_loaded_from_numbas_cache_in_a_new_process() -> None:
+    """A numba function passed as an argument into a compiled call is compiled anew in every
+    process (~20 s here); the planner's SQP entry names its objective inside, so it is cached."""
+    code = ("from arhc import numerics; numerics.apply()\n"
+            "from arhc import planner; planner.warm_up('sqp')\n"
+            "print(sum(planner._minimise_constrained_form.stats.cache_hits.values()))")  # fmt: skip
+    hits = [int(subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout)
+            for _ in range(2)]  # the first process may compile and write the cache
+    assert hits[1] >= 1
