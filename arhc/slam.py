@@ -83,7 +83,6 @@ FULL_UPDATE_RATIO = 10.0  # distance / sigma_max(relative position) above which 
 MIN_UPDATE_RATIO = 2.0  # below it a bearing is skipped (sigma points would straddle the camera)
 HEADING_STABILISING_NOISE = 0.002  # [rad/sqrt(s)] heading random walk covering linearisation errors
 RANGE_GRID = 200  # candidate ranges for the first-sight range prior
-_BIAS_STATES = np.arange(5, 8)  # b_ax, b_ay, b_g (an index array: indexing with range() converts it every step)
 
 
 @lru_cache(maxsize=None)
@@ -201,6 +200,53 @@ def _vehicle_transform(
     return f[:, 0] + shift, cov, transition
 
 
+@numba.njit(cache=True)
+def _predict_in_place(x, P, n, mean, chol, motion, gyro, accel_x, accel_y, dt, spread, w, gamma, process_var):
+    """One :meth:`BearingSlam.predict` on the state arrays, in place: the Cholesky factor of
+    ``P_vv`` into ``chol[:8, :8]`` (whose lower-right block holds the IMU noise), the unscented
+    transform of the vehicle step, the process noise ``process_var`` (per state, for this step),
+    the vehicle block and the cross-covariance ``F P_vo``; ``motion`` accumulates the estimated
+    displacement and heading change.  Returns False, changing nothing, if ``P_vv`` is not
+    positive definite."""
+    nv = N_VEHICLE
+    for j in range(nv):
+        acc = P[j, j]
+        for k in range(j):
+            acc -= chol[j, k] * chol[j, k]
+        if not acc > 0.0:
+            return False
+        chol[j, j] = np.sqrt(acc)
+        for i in range(j + 1, nv):
+            acc = P[i, j]
+            for k in range(j):
+                acc -= chol[i, k] * chol[j, k]
+            chol[i, j] = acc / chol[j, j]
+    mean[:nv] = x[:nv]
+    accel = np.array([accel_x, accel_y])
+    predicted, cov, transition = _vehicle_transform(mean, chol, gyro, accel, dt, spread, w, gamma)
+    motion[0] += predicted[0] - x[0]
+    motion[1] += predicted[1] - x[1]
+    motion[2] += predicted[2] - x[2]
+    x[:nv] = predicted
+    x[2] = (predicted[2] + np.pi) % (2.0 * np.pi) - np.pi  # dynamics.wrap_angle
+    for i in range(nv):
+        cov[i, i] += process_var[i]
+    for i in range(nv):
+        for j in range(nv):
+            P[i, j] = 0.5 * (cov[i, j] + cov[j, i])
+    block = np.empty(nv)
+    for c in range(nv, n):  # F P_vo, column by column of the landmarks' cross-covariance
+        for k in range(nv):
+            block[k] = P[k, c]
+        for r in range(nv):
+            acc = 0.0
+            for k in range(nv):
+                acc += transition[r, k] * block[k]
+            P[r, c] = acc
+            P[c, r] = acc
+    return True
+
+
 def bearing_sigmas(sub: NDArray[np.float64]) -> NDArray[np.float64]:
     """Bearings of eq. 4 (unwrapped) ``(K, S)`` for columns ``[x, y, psi, x_1, y_1, ..., x_K, y_K]``.
 
@@ -304,9 +350,11 @@ class BearingSlam:
         self._row: dict[int, int] = {}
         self._map_only: list[bool] = []
         self._vision_epochs = 0
-        self._moved = np.zeros(2)  # estimated displacement since the last vision epoch [m]
-        self._turned = 0.0  # estimated heading change since the last vision epoch [rad]
-        self._bias_walk_var = np.array([imu.accel_bias_walk, imu.accel_bias_walk, imu.gyro_bias_walk]) ** 2
+        self._motion = np.zeros(3)  # estimated displacement [m] and heading change [rad] since the last vision epoch
+        # process noise per second on the vehicle states: bias random walks, heading stabilisation
+        self._process_var = np.zeros(N_VEHICLE)
+        self._process_var[5:8] = np.array([imu.accel_bias_walk, imu.accel_bias_walk, imu.gyro_bias_walk]) ** 2
+        self._process_var[2] = self.heading_stabilising_noise**2
         self._predict_mean = np.zeros(N_VEHICLE + N_IMU_NOISE)
         self._predict_chol = np.zeros((N_VEHICLE + N_IMU_NOISE,) * 2)
         self._predict_chol[N_VEHICLE:, N_VEHICLE:] = np.diag([imu.gyro_sigma, imu.accel_sigma, imu.accel_sigma])
@@ -418,24 +466,15 @@ class BearingSlam:
         accel = np.asarray(accel, dtype=float)
         if accel.shape != (2,):
             raise ValueError(f"accel must have shape (2,), got {accel.shape}")
-        nv, n = N_VEHICLE, self._n
-        chol = self._predict_chol
-        chol[:nv, :nv] = self._cholesky(slice(0, nv))
-        self._predict_mean[:nv] = self._x[:nv]
-        spread, w, gamma = _unscented_weights(nv + N_IMU_NOISE)
-        mean, cov, transition = _vehicle_transform(self._predict_mean, chol, float(gyro), accel, float(dt), spread, w, gamma)
-        cov[_BIAS_STATES, _BIAS_STATES] += self._bias_walk_var * dt
-        cov[2, 2] += self.heading_stabilising_noise**2 * dt
-        self._turned += mean[2] - self._x[2]
-        self._moved += mean[:2] - self._x[:2]
-        self._x[:nv] = mean
-        self._x[2] = wrap_angle(mean[2])
-        P = self._P
-        P[:nv, :nv] = 0.5 * (cov + cov.T)
-        if n > nv:
-            cross = transition @ P[:nv, nv:n]
-            P[:nv, nv:n] = cross
-            P[nv:n, :nv] = cross.T
+        spread, w, gamma = _unscented_weights(N_VEHICLE + N_IMU_NOISE)
+        process_var = self._process_var * dt
+        for attempt in range(2):
+            if _predict_in_place(self._x, self._P, self._n, self._predict_mean, self._predict_chol, self._motion,
+                                 float(gyro), float(accel[0]), float(accel[1]), float(dt), spread, w, gamma, process_var):  # fmt: skip
+                return
+            if attempt:
+                raise np.linalg.LinAlgError("the vehicle covariance is not positive definite after its repair")
+            self._repair()
 
     def update(self, ids: ArrayLike, bearings: ArrayLike) -> NDArray[np.int64]:
         """Fuse the bearings of known landmarks, then initialise the unseen ones from theirs.
@@ -477,8 +516,7 @@ class BearingSlam:
         if not known.all():
             self._initialise(ids[~known], bearings[~known])
         self._vision_epochs += 1
-        self._moved = np.zeros(2)
-        self._turned = 0.0
+        self._motion[:] = 0.0
         return ids[~known].astype(np.int64)
 
     def _linearity_ratio(self, rows: NDArray[np.int64]) -> NDArray[np.float64]:
@@ -582,11 +620,12 @@ class BearingSlam:
         ranges = camera.max_range * (np.arange(RANGE_GRID) + 0.5) / RANGE_GRID
         direction = self._x[2] + bearings[:, None]
         # candidate tree positions relative to the previous vehicle position
-        tree_x = self._moved[0] + ranges * np.cos(direction)
-        tree_y = self._moved[1] + ranges * np.sin(direction)
+        moved_x, moved_y, turned = self._motion
+        tree_x = moved_x + ranges * np.cos(direction)
+        tree_y = moved_y + ranges * np.sin(direction)
         hidden = np.hypot(tree_x, tree_y) > camera.max_range
         if camera.half_fov is not None:
-            previous_bearing = wrap_angle(np.arctan2(tree_y, tree_x) - (self._x[2] - self._turned))
+            previous_bearing = wrap_angle(np.arctan2(tree_y, tree_x) - (self._x[2] - turned))
             hidden |= np.abs(previous_bearing) > camera.half_fov - 3.0 * camera.sigma
         weight = ranges * hidden
         total = weight.sum(axis=1)
