@@ -469,8 +469,8 @@ class BearingSlam:
         spread, w, gamma = _unscented_weights(N_VEHICLE + N_IMU_NOISE)
         process_var = self._process_var * dt
         for attempt in range(2):
-            if _predict_in_place(self._x, self._P, self._n, self._predict_mean, self._predict_chol, self._motion,
-                                 float(gyro), float(accel[0]), float(accel[1]), float(dt), spread, w, gamma, process_var):  # fmt: skip
+            state = (self._x, self._P, self._n, self._predict_mean, self._predict_chol, self._motion)
+            if _predict_in_place(*state, float(gyro), float(accel[0]), float(accel[1]), float(dt), spread, w, gamma, process_var):
                 return
             if attempt:
                 raise np.linalg.LinAlgError("the vehicle covariance is not positive definite after its repair")

@@ -347,12 +347,13 @@ def minimise(objective, arguments, initial, lo, hi, max_iterations, tolerance, d
     penalty = np.zeros(m)
     resets = 1  # SLSQP counts the first identity as a reset
     for iteration in range(1, max_iterations + 1):
-        step, multipliers, delta, status = _subproblem(unit_lower, diagonal, gradient, values, jacobian, x, lo, hi, 0.0)
+        problem = (unit_lower, diagonal, gradient, values, jacobian, x, lo, hi)
+        step, multipliers, delta, status = _subproblem(*problem, 0.0)
         relaxation = RELAXATION_WEIGHT
         for _ in range(MAX_RELAXATIONS):
             if status != 1 or m == 0:
                 break
-            step, multipliers, delta, status = _subproblem(unit_lower, diagonal, gradient, values, jacobian, x, lo, hi, relaxation)
+            step, multipliers, delta, status = _subproblem(*problem, relaxation)
             relaxation *= 10.0
         if status != 0:
             return x, INCOMPATIBLE, iteration, evaluations
@@ -426,6 +427,7 @@ def minimise(objective, arguments, initial, lo, hi, max_iterations, tolerance, d
             _rank_one_update(unit_lower, diagonal, curved, -1.0 / quadratic)
         f_old = f
         x, f, gradient, values, jacobian = trial, f_new, gradient_new, values_new, jacobian_new
-        if (abs(f - f_old) < tolerance or np.sqrt(np.sum(moved * moved)) < tolerance) and _violation(values) < tolerance:
+        small_change = abs(f - f_old) < tolerance or np.sqrt(np.sum(moved * moved)) < tolerance
+        if small_change and _violation(values) < tolerance:
             return x, CONVERGED, iteration, evaluations
     return x, ITERATION_LIMIT, max_iterations, evaluations

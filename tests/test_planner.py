@@ -170,7 +170,9 @@ def test_evaluation_count_is_every_call_of_the_cost_function(backend: str, monke
     assert result.n_evaluations == n_candidates + len(calls) + 2 + 1
 
 
-@pytest.mark.parametrize(("exact", "differenced", "points_per_gradient"), [("slsqp", "slsqp-fd", 2), ("sqp", "sqp-fd", 1)])
+@pytest.mark.parametrize(
+    ("exact", "differenced", "points_per_gradient"), [("slsqp", "slsqp-fd", 2), ("sqp", "sqp-fd", 1)]
+)
 def test_finite_differences_cost_about_one_evaluation_per_stage_more_per_iteration(
     exact: str, differenced: str, points_per_gradient: int
 ) -> None:

@@ -119,8 +119,9 @@ def test_evaluations_are_the_calls_of_the_objective(differences: bool) -> None:
     model, form = _planner_form(problem)
     counter = np.zeros(1, dtype=np.int64)
     bound = np.full(problem.n_stages, model.omega_max)
-    _, _, iterations, evaluations = sqp.minimise(_counted_form, (counter, form.func, form.args), np.zeros(problem.n_stages),
-                                                 -bound, bound, 300, 1e-9, differences)  # fmt: skip
+    arguments = (counter, form.func, form.args)
+    _, _, iterations, evaluations = sqp.minimise(_counted_form, arguments, np.zeros(problem.n_stages), -bound, bound,
+                                                 300, 1e-9, differences)  # fmt: skip
     assert evaluations == counter[0] > iterations > 0
     if differences:  # n more points at the start and at each accepted step
         assert evaluations >= (iterations + 1) * (problem.n_stages + 1)
