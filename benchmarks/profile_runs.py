@@ -7,9 +7,10 @@ Runs each (scenario, setting, seed) once untimed (warm-up: imports, numba cache,
 then all of them under one ``cProfile.Profile``, and prints the top functions by ``tottime``
 and by ``cumtime`` and a breakdown by component, as fractions of the profiled time:
 
-* planner: the Python driver of SLSQP (ours, ``planner._slsqp_core``, or scipy's wrapper for
-  the ``slsqp-scipy`` / ``slsqp-fd`` backends), the SLSQP core (compiled), our memoised cost
-  form (Python), the numba cost kernels, the random search (candidates,
+* planner: the compiled SQP of the default backend (one call per solve, the cost kernel
+  inside); for the scipy backends the Python driver of SLSQP (ours, ``planner._slsqp_core``, or
+  scipy's wrapper for ``slsqp-scipy`` / ``slsqp-fd``), the SLSQP core (compiled), our memoised
+  cost form (Python) and the numba cost kernels under it; the random search (candidates,
   batch kernel, distinct starts), the rest of ``plan`` and the problem construction;
 * SLAM predict / update (vision epoch: camera, update, information-velocity estimate);
 * the per-step loop (truth, IMU, clearance, flown costs);
@@ -36,7 +37,7 @@ from arhc.missions import run_scenario
 
 KERNELS = {
     costs: ("_rollout_with_jacobian", "_terms", "_batch_kernel", "_chain_rule", "_constraint_kernel", "_constrained_form_kernel"),
-    slam: ("_vehicle_transform",),
+    slam: ("_predict_in_place",),
 }
 
 
@@ -81,10 +82,11 @@ def breakdown(stats: pstats.Stats) -> list[tuple[str, float]]:
             inner = sum(edge(("arhc/costs.py", k), ("arhc/costs.py", via)) for k in KERNELS[costs] if k in kernels)
             under += inner * from_callbacks / whole
     under += kernels.get("_constrained_form_kernel", 0.0)  # the fused callback kernel (all under the callbacks)
+    compiled = cum("arhc/planner.py", "_minimise_constrained_form")  # backend sqp: the whole solve, kernel included
     search_generation = cum("arhc/planner.py", "candidate_sequences")
     search_batch = cum("arhc/costs.py", "evaluate_batch")
     search_starts = cum("arhc/planner.py", "distinct_starts")
-    planner_kernels = sum(v for k, v in kernels.items() if k != "_vehicle_transform")
+    planner_kernels = sum(v for k, v in kernels.items() if k != "_predict_in_place")
     other_kernels = planner_kernels - under - kernels["_batch_kernel"]
     predict = cum("arhc/slam.py", "predict")
     vision = cum("arhc/simulation.py", "_vision")
@@ -92,6 +94,7 @@ def breakdown(stats: pstats.Stats) -> list[tuple[str, float]]:
     fly = cum("arhc/simulation.py", "fly_leg")
     flown_info = edge(("arhc/simulation.py", "information_cost"), ("arhc/simulation.py", "fly_leg"))
     rows = [
+        ("planner: compiled SQP (backend sqp), its cost kernel included", compiled),
         ("planner: SLSQP driver, Python (ours, or scipy's wrapper)", driver - callbacks - core),
         ("planner: SLSQP core (compiled)", core),
         ("planner: our callbacks, Python part", callbacks - under),
@@ -100,9 +103,10 @@ def breakdown(stats: pstats.Stats) -> list[tuple[str, float]]:
         ("planner: random search, candidate generation", search_generation),
         ("planner: random search, batch kernel", kernels["_batch_kernel"]),
         ("planner: random search, distinct starts", search_starts),
-        ("planner: rest of plan()", plan - driver - search_generation - search_batch - search_starts - other_kernels),
+        ("planner: rest of plan()",
+         plan - compiled - driver - search_generation - search_batch - search_starts - other_kernels),
         ("planner: problem construction (_replan - plan)", replan - plan),
-        ("SLAM predict (kernel %.0f%%)" % (100 * kernels["_vehicle_transform"] / max(predict, 1e-12)), predict),
+        ("SLAM predict (kernel %.0f%%)" % (100 * kernels["_predict_in_place"] / max(predict, 1e-12)), predict),
         ("SLAM update", update),
         ("vision epoch besides the update (camera, rate)", vision - update),
         ("flown information cost (2 Hz)", flown_info),
