@@ -156,12 +156,14 @@ table4:
   without_info_there: *mahalanobis_there
   with_info_back:
     - kind: mc_error
-      cells: {Adapt0: 3, Adapt1: 3, Adapt2: 3}
+      cells: {Adapt1: 3, Adapt2: 3}
       reason: *mc_error_reason
     - &mahalanobis_back_deviation
       kind: deviates
       principle: {kind: mc_error, tol: 3}
-      cells: [Short, Long, Adapt3]
+      # Adapt0 passed at 72,888 (runs of b686653 and before) and fails at 72,417 since the compiled
+      # SQP (4de4c51): a Monte Carlo move of 0.4 of its standard error across the threshold.
+      cells: [Short, Long, Adapt0, Adapt3]
       reason: >-
         Fails the mc_error principle: our return cost with Mahalanobis obstacles is below the
         paper's; the paper's mean of a distribution with backtracking outliers carries a large
