@@ -206,8 +206,8 @@ def _predict_in_place(x, P, n, mean, chol, motion, gyro, accel_x, accel_y, dt, s
     ``P_vv`` into ``chol[:8, :8]`` (whose lower-right block holds the IMU noise), the unscented
     transform of the vehicle step, the process noise ``process_var`` (per state, for this step),
     the vehicle block and the cross-covariance ``F P_vo``; ``motion`` accumulates the estimated
-    displacement and heading change.  Returns False, changing nothing, if ``P_vv`` is not
-    positive definite."""
+    displacement and heading change.  Returns False, with ``x`` and ``P`` unchanged, if ``P_vv`` is
+    not positive definite."""
     nv = N_VEHICLE
     for j in range(nv):
         acc = P[j, j]
