@@ -394,6 +394,16 @@ class Solve(NamedTuple):
     message: str
 
 
+def _barrier_constrained_form(model: CostModel, initial: NDArray[np.float64]) -> tuple[functools.partial, bool]:
+    """The SQP backends' problem: ``J_u + J_nav + J_info`` scaled to unit curvature at ``initial``,
+    and the barrier rows of the reachable (stage, obstacle) pairs (``costs.constrained_form``);
+    with whether there is any row."""
+    stage, obstacle = model.reachable_pairs()
+    scale = _curvature_scale(model, initial)
+    form = constrained_form(_without_safety(model), model, stage, obstacle, scale, BARRIER_MARGIN)
+    return form, len(stage) > 0
+
+
 def _solve_slsqp(
     model: CostModel, initial: NDArray[np.float64], max_iterations: int | None, tolerance: float, driver: str = "core"
 ) -> Solve:
@@ -405,9 +415,7 @@ def _solve_slsqp(
       reference);
     * ``"scipy-fd"``: the same with forward-difference gradients and Jacobians (fmincon's default).
     """
-    stage, obstacle = model.reachable_pairs()
-    scale = _curvature_scale(model, initial)
-    form = constrained_form(_without_safety(model), model, stage, obstacle, scale, BARRIER_MARGIN)
+    form, constrained = _barrier_constrained_form(model, initial)
     last: list = [None, None, 0]  # point, its values, evaluations so far
 
     def at(u: NDArray[np.float64]) -> tuple:
@@ -421,7 +429,7 @@ def _solve_slsqp(
     max_iterations = SLSQP_MAX_ITERATIONS if max_iterations is None else max_iterations
     try:
         if driver == "core":
-            x, mode, iterations = _slsqp_core(at, initial, model.omega_max, len(stage) > 0, max_iterations, tolerance)
+            x, mode, iterations = _slsqp_core(at, initial, model.omega_max, constrained, max_iterations, tolerance)
             return Solve(x, mode == 0, iterations, last[2], SLSQP_EXIT_MODES.get(mode, f"exit mode {mode}"))
         import scipy.optimize  # here: the default driver needs only the compiled step (~0.7 s of imports per job)
 
@@ -433,7 +441,7 @@ def _solve_slsqp(
             jac=(lambda u: at(u)[1]) if analytic else None,
             method="SLSQP",
             bounds=scipy.optimize.Bounds(-model.omega_max, model.omega_max),
-            constraints=[barrier] if len(stage) else [],
+            constraints=[barrier] if constrained else [],
             options={"maxiter": max_iterations, "ftol": tolerance},
         )
     except (ValueError, ArithmeticError) as error:
@@ -445,9 +453,7 @@ def _solve_sqp(
     model: CostModel, initial: NDArray[np.float64], max_iterations: int | None, tolerance: float, differences: bool
 ) -> Solve:
     """The compiled SQP of :mod:`arhc.sqp` from ``initial`` on the problem ``_solve_slsqp`` poses."""
-    stage, obstacle = model.reachable_pairs()
-    scale = _curvature_scale(model, initial)
-    form = constrained_form(_without_safety(model), model, stage, obstacle, scale, BARRIER_MARGIN)
+    form, _ = _barrier_constrained_form(model, initial)
     bound = np.full(len(initial), float(model.omega_max))
     max_iterations = SLSQP_MAX_ITERATIONS if max_iterations is None else max_iterations
     x, status, iterations, evaluations = _minimise_constrained_form(
