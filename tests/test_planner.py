@@ -5,7 +5,6 @@ from __future__ import annotations
 import subprocess
 import sys
 from dataclasses import replace
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -131,13 +130,10 @@ def test_bad_arguments_are_named() -> None:
         plan(problem, max_iterations=-1)
 
 
-def test_finite_difference_backend_reaches_the_analytic_optimum() -> None:
+def test_finite_difference_backend_reaches_the_analytic_optimum(benchmark_instances) -> None:
     """``slsqp-fd`` (fmincon's default gradients) ends where the analytic SLSQP does (benchmark instances)."""
-    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
-    from bench_planner import instances  # the benchmark's seeded forest problems
-
     gaps = []
-    for problem in instances(8, 10, seed=3):
+    for problem in benchmark_instances(8, 10, seed=3):
         analytic = plan(problem, backend="slsqp", rng=np.random.default_rng(1))
         differenced = plan(problem, backend="slsqp-fd", rng=np.random.default_rng(1))
         gaps.append(abs(differenced.cost - analytic.cost) / max(abs(analytic.cost), 1.0))
@@ -196,13 +192,10 @@ def test_plain_random_search_leaves_out_the_structured_candidates() -> None:
     assert plan(problem, n_candidates=16, structured=False, rng=np.random.default_rng(2)).n_evaluations > 16
 
 
-def test_the_core_driver_takes_scipys_iterates_bit_for_bit() -> None:
+def test_the_core_driver_takes_scipys_iterates_bit_for_bit(benchmark_instances) -> None:
     """``slsqp`` (our loop around SLSQP's compiled step) and ``slsqp-scipy`` (scipy.optimize.minimize)
     visit the same points and end at the same plan, to the bit, on the benchmark instances."""
-    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
-    from bench_planner import instances
-
-    for problem in [*instances(6, 10, seed=4), *instances(4, 3, seed=5), open_field()]:
+    for problem in [*benchmark_instances(6, 10, seed=4), *benchmark_instances(4, 3, seed=5), open_field()]:
         core = plan(problem, backend="slsqp", rng=np.random.default_rng(2))
         reference = plan(problem, backend="slsqp-scipy", rng=np.random.default_rng(2))
         assert core.turn_rates.tobytes() == reference.turn_rates.tobytes()

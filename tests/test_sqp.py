@@ -2,16 +2,13 @@
 
 from __future__ import annotations
 
-import sys
-from pathlib import Path
-
 import numba
 import numpy as np
 import pytest
 
 from arhc import sqp
-from arhc.costs import CostModel, constrained_form
-from arhc.planner import BARRIER_MARGIN, _without_safety, plan
+from arhc.costs import CostModel
+from arhc.planner import _barrier_constrained_form, plan
 
 
 def test_qp_meets_the_karush_kuhn_tucker_conditions_on_random_problems() -> None:
@@ -93,20 +90,6 @@ def test_sqp_finds_the_closest_point_of_a_disc_and_of_a_box(differences: bool) -
     assert status == sqp.CONVERGED and np.allclose(x, target / np.linalg.norm(target), atol=1e-7)
 
 
-def _planner_form(problem):
-    model = CostModel.from_problem(problem)
-    stage, obstacle = model.reachable_pairs()
-    form = constrained_form(_without_safety(model), model, stage, obstacle, 1e-2, BARRIER_MARGIN)
-    return model, form
-
-
-def _benchmark_instances(n: int, stages: int, seed: int):
-    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
-    from bench_planner import instances  # the benchmark's seeded forest problems
-
-    return instances(n, stages, seed)
-
-
 @numba.njit
 def _counted_form(counter, kernel, arguments, x):
     counter[0] += 1
@@ -114,9 +97,10 @@ def _counted_form(counter, kernel, arguments, x):
 
 
 @pytest.mark.parametrize("differences", [False, True])
-def test_evaluations_are_the_calls_of_the_objective(differences: bool) -> None:
-    problem = _benchmark_instances(1, 10, seed=6)[0]
-    model, form = _planner_form(problem)
+def test_evaluations_are_the_calls_of_the_objective(differences: bool, benchmark_instances) -> None:
+    problem = benchmark_instances(1, 10, seed=6)[0]
+    model = CostModel.from_problem(problem)
+    form, _ = _barrier_constrained_form(model, np.zeros(problem.n_stages))  # the planner's problem
     counter = np.zeros(1, dtype=np.int64)
     bound = np.full(problem.n_stages, model.omega_max)
     arguments = (counter, form.func, form.args)
@@ -127,11 +111,11 @@ def test_evaluations_are_the_calls_of_the_objective(differences: bool) -> None:
         assert evaluations >= (iterations + 1) * (problem.n_stages + 1)
 
 
-def test_sqp_backends_reach_the_slsqp_optimum_on_the_benchmark_instances() -> None:
+def test_sqp_backends_reach_the_slsqp_optimum_on_the_benchmark_instances(benchmark_instances) -> None:
     """The planner's acceptance (docs/design.md#planner-initial-guess-and-solver): within 1 % of
     scipy's SLSQP on at least 98 % of the instances, from the same starts."""
     gaps = []
-    for problem in [*_benchmark_instances(12, 10, seed=3), *_benchmark_instances(6, 3, seed=5)]:
+    for problem in [*benchmark_instances(12, 10, seed=3), *benchmark_instances(6, 3, seed=5)]:
         reference = plan(problem, backend="slsqp", rng=np.random.default_rng(1)).cost
         for backend in ("sqp", "sqp-fd"):
             gaps.append(plan(problem, backend=backend, rng=np.random.default_rng(1)).cost / reference - 1.0)
