@@ -386,16 +386,11 @@ def _rollout_with_jacobian(pose, u, speed, ts):
 
 
 @numba.njit(cache=True)
-def _rollout_positions(pose, u, speed, ts, positions, headings):
-    """Positions and headings along eq. 2 written into the given ``(N, 2)`` and ``(N,)`` arrays."""
-    x, y, psi = pose[0], pose[1], pose[2]
-    for k in range(u.shape[0]):
-        phi = 0.5 * u[k] * ts
-        chord = speed * ts * _sinc_with_derivative(phi)[0]
-        x += chord * np.cos(psi + phi)
-        y += chord * np.sin(psi + phi)
-        psi += 2.0 * phi
-        positions[k, 0], positions[k, 1], headings[k] = x, y, psi
+def _step_pose(x, y, psi, u_k, speed, ts):
+    """One stage of eq. 2 on scalars (the operations of :func:`_rollout_with_jacobian`)."""
+    phi = 0.5 * u_k * ts
+    chord = speed * ts * _sinc_with_derivative(phi)[0]
+    return x + chord * np.cos(psi + phi), y + chord * np.sin(psi + phi), psi + 2.0 * phi
 
 
 @numba.njit(cache=True)
@@ -469,23 +464,117 @@ def _terms(
 
 
 @numba.njit(cache=True)
+def _stage_terms(
+    k, n, u_k, x, y, heading, reached, goal, has_goal, goal_radius_sq, w_u, w_nav, w_goal, w_safe,
+    safe_positions, safe_shapes, r_barrier_sq, info_positions, info_scale, sigma_sq, max_range, half_fov,
+    eta, parts,
+):  # fmt: skip
+    """Add stage ``k``'s terms of J (position ``x, y``, heading after the stage) to ``parts (4,)``
+    and its bearings to ``eta``; return whether the terminal set is reached.  The terms of
+    :func:`_terms`, summed stage by stage (obstacles inner), so that sequences with a common
+    prefix share its partial sums (:func:`_lattice_kernel`)."""
+    parts[0] += w_u * u_k * u_k
+    if has_goal and not reached:
+        w = w_nav + (w_goal if k == n - 1 else 0.0)
+        ex, ey = x - goal[0], y - goal[1]
+        parts[1] += w * (ex * ex + ey * ey)
+        reached = ex * ex + ey * ey <= goal_radius_sq  # the leg ends here: later stages cost nothing
+    for j in range(safe_positions.shape[0]):
+        a11, a12, a22 = safe_shapes[j, 0, 0], safe_shapes[j, 0, 1], safe_shapes[j, 1, 1]
+        dx, dy = x - safe_positions[j, 0], y - safe_positions[j, 1]
+        value = a11 * dx * dx + 2.0 * a12 * dx * dy + a22 * dy * dy
+        if value <= r_barrier_sq:
+            parts[3] += w_safe * (r_barrier_sq - value)
+    if info_positions.shape[0]:
+        cos_heading, sin_heading, cos_half_fov = np.cos(heading), np.sin(heading), np.cos(half_fov)
+        for j in range(info_positions.shape[0]):
+            dx, dy = info_positions[j, 0] - x, info_positions[j, 1] - y
+            r_sq = dx * dx + dy * dy
+            if 0.0 < r_sq <= max_range * max_range:  # in view: as in _terms
+                if half_fov >= np.pi or dx * cos_heading + dy * sin_heading >= np.sqrt(r_sq) * cos_half_fov:
+                    eta[j] += 1.0 / (r_sq * sigma_sq)
+            parts[2] += info_scale / eta[j]
+    return reached
+
+
+@numba.njit(cache=True)
 def _batch_kernel(
     pose, turn_rates, speed, ts, goal, has_goal, goal_radius_sq, w_u, w_nav, w_goal, w_safe,
     safe_positions, safe_shapes, r_barrier_sq,
     info_positions, info_prior, info_scale, info_constant, sigma_sq, max_range, half_fov,
 ):  # fmt: skip
-    """Terms ``(B, 4)`` of J for each row of ``turn_rates (B, N)``."""
+    """Terms ``(B, 4)`` of J for each row of ``turn_rates (B, N)``, stage by stage."""
     n_batch, n = turn_rates.shape
-    out = np.empty((n_batch, 4))
-    positions, headings, grad_p = np.empty((n, 2)), np.empty(n), np.empty((n, 2))
+    out = np.zeros((n_batch, 4))
+    eta = np.empty(info_positions.shape[0])
     for b in range(n_batch):
-        _rollout_positions(pose, turn_rates[b], speed, ts, positions, headings)
-        _terms(
-            turn_rates[b], positions, headings, goal, has_goal, goal_radius_sq, w_u, w_nav, w_goal, w_safe,
-            safe_positions, safe_shapes, r_barrier_sq,
-            info_positions, info_prior, info_scale, info_constant, sigma_sq, max_range, half_fov,
-            out[b], grad_p, False,
-        )  # fmt: skip
+        x, y, psi, reached = pose[0], pose[1], pose[2], False
+        eta[:] = info_prior
+        out[b, 2] = info_constant
+        for k in range(n):
+            x, y, psi = _step_pose(x, y, psi, turn_rates[b, k], speed, ts)
+            reached = _stage_terms(
+                k, n, turn_rates[b, k], x, y, psi, reached, goal, has_goal, goal_radius_sq, w_u, w_nav, w_goal, w_safe,
+                safe_positions, safe_shapes, r_barrier_sq, info_positions, info_scale, sigma_sq, max_range, half_fov,
+                eta, out[b],
+            )  # fmt: skip
+    return out
+
+
+@numba.njit(cache=True)
+def _lattice_kernel(
+    pose, levels, block_lengths, speed, ts, goal, has_goal, goal_radius_sq, w_u, w_nav, w_goal, w_safe,
+    safe_positions, safe_shapes, r_barrier_sq,
+    info_positions, info_prior, info_scale, info_constant, sigma_sq, max_range, half_fov,
+):  # fmt: skip
+    """:func:`_batch_kernel` of every sequence holding one of ``levels`` over each block of
+    ``block_lengths`` stages, in lexicographic order (the first block varies slowest), bit for bit.
+
+    Depth first: sequences that share their first ``d`` blocks share the state after them
+    (pose, partial sums, ``eta``), so the lattice costs ``sum_d L^d`` block evaluations
+    instead of ``D L^D`` (780 against 2,500 for 5 levels and 4 blocks).
+    """
+    n_levels, depth = levels.shape[0], block_lengths.shape[0]
+    n = 0
+    for length in block_lengths:
+        n += length
+    n_info = info_positions.shape[0]
+    # state[d]: after the first d blocks (x, y, psi, reached, then the 4 partial sums), and eta
+    state = np.zeros((depth + 1, 8))
+    etas = np.empty((depth + 1, n_info))
+    state[0, 0], state[0, 1], state[0, 2], state[0, 6] = pose[0], pose[1], pose[2], info_constant
+    etas[0] = info_prior
+    digits = np.zeros(depth, np.int64)
+    out = np.empty((n_levels**depth, 4))
+    parts = np.empty(4)
+    changed = 0
+    for row in range(out.shape[0]):
+        for d in range(changed, depth):
+            x, y, psi, reached = state[d, 0], state[d, 1], state[d, 2], state[d, 3] > 0.0
+            parts[:] = state[d, 4:]
+            etas[d + 1] = etas[d]
+            u_k = levels[digits[d]]
+            first = 0
+            for e in range(d):
+                first += block_lengths[e]
+            for k in range(first, first + block_lengths[d]):
+                x, y, psi = _step_pose(x, y, psi, u_k, speed, ts)
+                reached = _stage_terms(
+                    k, n, u_k, x, y, psi, reached, goal, has_goal, goal_radius_sq, w_u, w_nav, w_goal, w_safe,
+                    safe_positions, safe_shapes, r_barrier_sq, info_positions, info_scale, sigma_sq, max_range, half_fov,
+                    etas[d + 1], parts,
+                )  # fmt: skip
+            state[d + 1, 0], state[d + 1, 1], state[d + 1, 2] = x, y, psi
+            state[d + 1, 3] = 1.0 if reached else 0.0
+            state[d + 1, 4:] = parts
+        out[row] = state[depth, 4:]
+        changed = depth - 1  # odometer: the last block's level moves, carrying into earlier ones
+        while changed >= 0 and digits[changed] == n_levels - 1:
+            digits[changed] = 0
+            changed -= 1
+        if changed < 0:
+            break
+        digits[changed] += 1
     return out
 
 
@@ -611,6 +700,24 @@ def evaluate_batch(model: CostModel, turn_rates: ArrayLike) -> NDArray[np.float6
     if u.ndim != 2 or u.shape[1] != model.n_stages:
         raise ValueError(f"turn_rates must have shape (B, {model.n_stages}), got {u.shape}")
     return _batch_kernel(model.pose, u, model.speed, model.ts, *_model_arguments(model))
+
+
+def evaluate_lattice(model: CostModel, levels: ArrayLike, block_lengths: ArrayLike) -> NDArray[np.float64]:
+    """:func:`evaluate_batch` of the lattice of sequences holding one of ``levels`` over each block of
+    ``block_lengths`` stages (``planner.turn_rate_lattice``: the same rows, the same bits), computed
+    with the partial sums of shared prefixes.
+
+    Returns
+    -------
+    (len(levels) ** len(block_lengths), 4) terms, rows in lexicographic order of the levels' indices.
+    """
+    levels = np.ascontiguousarray(levels, dtype=float)
+    block_lengths = np.ascontiguousarray(block_lengths, dtype=np.int64)
+    if levels.ndim != 1 or len(levels) == 0 or block_lengths.ndim != 1 or np.any(block_lengths < 1):
+        raise ValueError("levels must be a non-empty vector and block_lengths positive integers")
+    if int(block_lengths.sum()) != model.n_stages:
+        raise ValueError(f"block_lengths must sum to the {model.n_stages} stages, got {block_lengths.tolist()}")
+    return _lattice_kernel(model.pose, levels, block_lengths, model.speed, model.ts, *_model_arguments(model))
 
 
 def linearise(model: CostModel, turn_rates: ArrayLike) -> Linearisation:

@@ -66,6 +66,7 @@ from arhc.costs import (
     control_navigation_hessian,
     evaluate,
     evaluate_batch,
+    evaluate_lattice,
     linearise,
     safety_constraints,
 )
@@ -179,7 +180,10 @@ def plan(
     candidates = candidate_sequences(problem, rng, n_candidates, warm_start, structured)
     if len(candidates) == 0:
         raise ValueError("no initial-guess candidate: n_candidates = 0 needs the structured search or a warm start")
-    costs = evaluate_batch(model, candidates).sum(axis=1)
+    terms = np.zeros((0, 4))
+    if structured:  # the lattice's rows come first; they share the partial sums of common prefixes
+        terms = evaluate_lattice(model, *lattice_layout(problem.n_stages, problem.omega_max))
+    costs = np.vstack([terms, evaluate_batch(model, candidates[len(terms) :])]).sum(axis=1)
     best: tuple[float, NDArray[np.float64], bool, str] | None = None
     n_iterations = 0
     n_optimiser_evaluations = 0
@@ -306,13 +310,23 @@ def turn_rate_lattice(n_stages: int, omega_max: float, n_levels: int = 5, n_bloc
     A systematic cover of the manoeuvres (625 for 10 stages): in forest instances it put the
     best start in the basin of the reference optimum far more often than random sequences did.
     """
-    # Shorter blocks first: the early stages decide which side of the near obstacles to take.
-    blocks = np.array_split(np.arange(n_stages), min(n_blocks, n_stages))[::-1]
-    levels = np.linspace(-omega_max, omega_max, n_levels)
-    grid = np.stack(np.meshgrid(*[levels] * len(blocks), indexing="ij"), axis=-1).reshape(-1, len(blocks))
-    lattice = np.repeat(grid, [len(b) for b in blocks], axis=1)
+    levels, block_lengths = lattice_layout(n_stages, omega_max, n_levels, n_blocks)
+    grid = np.stack(np.meshgrid(*[levels] * len(block_lengths), indexing="ij"), axis=-1).reshape(-1, len(block_lengths))
+    lattice = np.repeat(grid, block_lengths, axis=1)
     lattice.flags.writeable = False
     return lattice
+
+
+@functools.lru_cache(maxsize=64)
+def lattice_layout(
+    n_stages: int, omega_max: float, n_levels: int = 5, n_blocks: int = 4
+) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
+    """Turn-rate levels and block lengths of :func:`turn_rate_lattice`, read-only."""
+    # Shorter blocks first: the early stages decide which side of the near obstacles to take.
+    block_lengths = np.array([len(b) for b in np.array_split(np.arange(n_stages), min(n_blocks, n_stages))[::-1]])
+    levels = np.linspace(-omega_max, omega_max, n_levels)
+    levels.flags.writeable = block_lengths.flags.writeable = False
+    return levels, block_lengths
 
 
 def swerve_then_pursue(problem: PlanningProblem) -> NDArray[np.float64]:

@@ -36,7 +36,7 @@ from arhc import costs, slam
 from arhc.missions import run_scenario
 
 KERNELS = {
-    costs: ("_rollout_with_jacobian", "_terms", "_batch_kernel", "_chain_rule", "_constraint_kernel", "_constrained_form_kernel"),
+    costs: ("_rollout_with_jacobian", "_terms", "_batch_kernel", "_lattice_kernel", "_chain_rule", "_constraint_kernel", "_constrained_form_kernel"),
     slam: ("_predict_in_place",),
 }
 
@@ -84,10 +84,11 @@ def breakdown(stats: pstats.Stats) -> list[tuple[str, float]]:
     under += kernels.get("_constrained_form_kernel", 0.0)  # the fused callback kernel (all under the callbacks)
     compiled = cum("arhc/planner.py", "_minimise_constrained_form")  # backend sqp: the whole solve, kernel included
     search_generation = cum("arhc/planner.py", "candidate_sequences")
-    search_batch = cum("arhc/costs.py", "evaluate_batch")
+    search_batch = cum("arhc/costs.py", "evaluate_batch") + cum("arhc/costs.py", "evaluate_lattice")
+    batch_kernels = kernels["_batch_kernel"] + kernels["_lattice_kernel"]
     search_starts = cum("arhc/planner.py", "distinct_starts")
     planner_kernels = sum(v for k, v in kernels.items() if k != "_predict_in_place")
-    other_kernels = planner_kernels - under - kernels["_batch_kernel"]
+    other_kernels = planner_kernels - under - batch_kernels
     predict = cum("arhc/slam.py", "predict")
     vision = cum("arhc/simulation.py", "_vision")
     update = cum("arhc/slam.py", "update")
@@ -101,7 +102,7 @@ def breakdown(stats: pstats.Stats) -> list[tuple[str, float]]:
         ("planner: numba kernels under the callbacks", under),
         ("planner: numba kernels elsewhere in plan (final evaluate, scale)", other_kernels),
         ("planner: random search, candidate generation", search_generation),
-        ("planner: random search, batch kernel", kernels["_batch_kernel"]),
+        ("planner: random search, batch and lattice kernels", batch_kernels),
         ("planner: random search, distinct starts", search_starts),
         ("planner: rest of plan()",
          plan - compiled - driver - search_generation - search_batch - search_starts - other_kernels),

@@ -16,6 +16,7 @@ from arhc.costs import (
     control_navigation_hessian,
     evaluate,
     evaluate_batch,
+    evaluate_lattice,
     linearise,
     mahalanobis_shapes,
     safety_constraints,
@@ -23,6 +24,7 @@ from arhc.costs import (
 )
 from arhc.dynamics import rollout, wrap_angle
 from arhc.information import predicted_information_trace
+from arhc.planner import lattice_layout, turn_rate_lattice
 
 TERMS = ("control", "navigation", "information", "safety")
 
@@ -133,6 +135,27 @@ def test_single_and_batch_evaluators_match_the_equations_written_out() -> None:
         assert np.allclose(parts, expected, rtol=1e-12, atol=1e-12)
         assert np.allclose([getattr(breakdown, t) for t in TERMS], expected, rtol=1e-12, atol=1e-12)
         assert breakdown.total == pytest.approx(expected.sum(), rel=1e-12)
+
+
+@pytest.mark.parametrize("n_stages", [10, 7, 3, 1])
+@pytest.mark.parametrize("goal", [np.array([200.0, 40.0]), np.array([12.0, 1.0])])  # far; reached mid-lattice
+def test_lattice_evaluator_is_the_batch_evaluator_of_the_lattice_bit_for_bit(n_stages: int, goal: np.ndarray) -> None:
+    rng = np.random.default_rng(n_stages)
+    a = rng.uniform(0.5, 2.0, (16, 2))
+    problem = forest_problem(rng, n_stages=n_stages, goal=goal, goal_radius=4.0, r_barrier=1.0,
+                             shapes=np.einsum("mi,ij->mij", 1.0 / a**2, np.eye(2)))
+    model = CostModel.from_problem(problem)
+    lattice = evaluate_lattice(model, *lattice_layout(n_stages, problem.omega_max))
+    batch = evaluate_batch(model, turn_rate_lattice(n_stages, problem.omega_max))
+    assert np.all(batch[:, 2] > model.info_constant)  # the information term takes part, and the barrier:
+    assert np.any(batch[:, 3] > 0.0) or n_stages == 1
+    assert np.array_equal(lattice, batch)
+
+
+def test_lattice_evaluator_names_a_layout_that_does_not_fit_the_problem() -> None:
+    model = CostModel.from_problem(forest_problem(np.random.default_rng(1), n_stages=5))
+    with pytest.raises(ValueError, match="sum to the 5 stages"):
+        evaluate_lattice(model, [-1.0, 0.0, 1.0], [2, 2])
 
 
 @pytest.mark.parametrize("safety", ["fixed", "mahalanobis"])
