@@ -21,6 +21,7 @@ from .parameters import ANY_REAL, NON_NEGATIVE, POINT, POSITIVE, Choice, Count, 
 from .planner import BACKENDS, warm_up
 from .sensors import Camera
 from .simulation import ClosedLoop, Leg, LoopConfig, GroundTruth
+from . import standoff as standoff_mission
 from .standoff import STANDOFF_HORIZON, STANDOFF_PARAMS, StandoffParams, run_standoff
 from .world import make_forest, seed_streams
 
@@ -236,6 +237,7 @@ def closed_loop(build: Callable[..., tuple[LoopConfig, GroundTruth]], metrics: M
 
 def standoff(p: dict[str, Any], setting: str, rngs: dict[str, np.random.Generator], record: bool):
     """The simulation of the cooperative standoff mission (no SLAM: ``arhc.standoff``)."""
+    standoff_mission.warm_up()  # its compiled plan kernels: loaded before any re-plan is timed
     metrics, trace = run_standoff(StandoffParams(**p), rngs["planner"], record=record)
     return {"params": {**p, "horizon": asdict(STANDOFF_HORIZON)}, **metrics}, trace
 

@@ -22,14 +22,17 @@ enters by its magnitude (``StandoffParams.uncertainty_rate``; ``horizon.effectiv
 
 from __future__ import annotations
 
+import functools
 import time
 from dataclasses import dataclass, field, fields
 from typing import Any
 
+import numba
 import numpy as np
 from numpy.typing import NDArray
 
-from . import dynamics, horizon
+from . import dynamics, horizon, sqp
+from .costs import _step_pose
 from .receding import ReplanSchedule
 from .results import STANDOFF_TRACE_KEYS, LegResult
 from .parameters import FRACTION, NON_NEGATIVE, POINT, POSITIVE, Choice, Param, Real, Rule, Vector, check_value
@@ -125,7 +128,8 @@ def inverse_square_ranges(paths: NDArray[np.float64], target_path: NDArray[np.fl
 
 
 class StandoffPlanner:
-    """Random-search initial guess + SLSQP on one aircraft's turn rates (eqs. 41-42)."""
+    """Random-search initial guess + the compiled SQP (:mod:`arhc.sqp`, forward differences) on one
+    aircraft's turn rates (eqs. 41-42)."""
 
     def __init__(self, params: StandoffParams, camera: Camera):
         self.p = params
@@ -153,17 +157,23 @@ class StandoffPlanner:
         """
         p = self.p
         h = p.ts / CONSTRAINT_SUBSTEPS
-        chord = (p.speed + float(np.linalg.norm(velocity))) * h
-        bulge = (p.speed * h) ** 2 / (8.0 * p.speed / p.omega_max)
-        radius = np.hypot(p.standoff_radius, chord / 2.0) + bulge
         paths = dynamics.rollout(pose, np.repeat(u, CONSTRAINT_SUBSTEPS, axis=-1), p.speed, h)
         target_path = target_now + np.arange(1, paths.shape[-2])[:, None] * h * velocity
-        return np.sum((paths[..., 1:, :2] - target_path) ** 2, axis=-1) - radius**2
+        return np.sum((paths[..., 1:, :2] - target_path) ** 2, axis=-1) - self._checkpoint_radius(velocity) ** 2
+
+    def _checkpoint_radius(self, velocity: NDArray[np.float64]) -> float:
+        """The standoff radius enlarged for the path between checkpoints (:meth:`standoff_gap`)."""
+        p = self.p
+        h = p.ts / CONSTRAINT_SUBSTEPS
+        chord = (p.speed + float(np.linalg.norm(velocity))) * h
+        bulge = (p.speed * h) ** 2 / (8.0 * p.speed / p.omega_max)
+        return float(np.hypot(p.standoff_radius, chord / 2.0) + bulge)
 
     def plan(self, pose, info, other_inv_r2, target_now, velocity, n, warm, rng) -> tuple[NDArray[np.float64], bool, int, int]:
         """One aircraft's plan, whether it fell back to the random search's best, and the
-        cost-function evaluations it took: all (the candidates, then every objective or
-        constraint call) and the optimiser's."""
+        cost-function evaluations it took: all (the candidates, the optimiser's, then every
+        objective or constraint call) and the optimiser's (each one the objective and the
+        constraints at one point, finite differences included)."""
         p = self.p
         target_path = target_now + np.arange(n + 1)[:, None] * p.ts * velocity
         base = propagated_trace(info, p.ts, n)
@@ -187,15 +197,66 @@ class StandoffPlanner:
             calls[0] += 1
             return self.standoff_gap(u, pose, target_now, velocity)
 
-        from scipy.optimize import minimize  # here: only the standoff's jobs need scipy.optimize
-
-        res = minimize(f, best, method="SLSQP", bounds=[(-p.omega_max, p.omega_max)] * n,
-                       constraints=[{"type": "ineq", "fun": g}], options={"ftol": 1e-10, "maxiter": 60})
-        u = np.clip(res.x, -p.omega_max, p.omega_max)
+        arguments = (pose, p.speed, p.ts, target_now, velocity, base, other.sum(axis=0) if len(other) else np.zeros(n),
+                     p.w_info0 * p.ts / (n * p.ts), self.camera.sigma**2, self._checkpoint_radius(velocity) ** 2)  # fmt: skip
+        bound = np.full(n, p.omega_max)
+        u, _, _, used = _minimise_standoff(arguments, best.astype(np.float64), -bound, bound, MAX_ITERATIONS, TOLERANCE)
+        calls[0] += used
+        u = np.clip(u, -p.omega_max, p.omega_max)
         ok = np.all(g(u) >= -1e-6) and np.isfinite(f(u))
         if not ok or (np.all(g(best) >= 0) and f(u) > f(best)):
-            return best, True, calls[0], calls[0] - len(cands)
-        return u, False, calls[0], calls[0] - len(cands)
+            return best, True, calls[0], used
+        return u, False, calls[0], used
+
+
+#: The compiled SQP's budget and tolerance per plan (SLSQP's ``maxiter`` and ``ftol`` before).
+MAX_ITERATIONS, TOLERANCE = 60, 1e-10
+
+
+@numba.njit(cache=True)
+def _standoff_form(pose, speed, ts, target_now, velocity, base, other, weight, sigma_sq, radius_sq, u):
+    """``(f, -, g, -)`` of one aircraft's plan ``u`` for :func:`arhc.sqp.minimise` with finite
+    differences: the information cost of :meth:`StandoffPlanner.objective` and the checkpoints
+    of :meth:`StandoffPlanner.standoff_gap`, on scalars (``other``: the other aircraft's ``1/r^2``
+    per stage, summed)."""
+    n = u.shape[0]
+    per_stage = np.empty(n)  # sum of the bearing terms' traces at each stage (eq. 24)
+    x, y, psi = pose[0], pose[1], pose[2]
+    for k in range(n):
+        x, y, psi = _step_pose(x, y, psi, u[k], speed, ts)
+        dx, dy = x - (target_now[0] + (k + 1) * ts * velocity[0]), y - (target_now[1] + (k + 1) * ts * velocity[1])
+        per_stage[k] = (1.0 / max(dx * dx + dy * dy, 1e-6) + other[k]) / sigma_sq
+    f = 0.0
+    for k in range(n):  # predicted_trace's closed form of eq. 23
+        trace = base[k]
+        for s in range(k + 1):
+            lag = (k - s) * ts
+            trace += per_stage[s] * (1.0 + lag * lag)
+        f += 1.0 / trace
+    h = ts / CONSTRAINT_SUBSTEPS
+    values = np.empty(CONSTRAINT_SUBSTEPS * n)
+    x, y, psi = pose[0], pose[1], pose[2]
+    for m in range(values.shape[0]):
+        x, y, psi = _step_pose(x, y, psi, u[m // CONSTRAINT_SUBSTEPS], speed, h)
+        dx, dy = x - (target_now[0] + (m + 1) * h * velocity[0]), y - (target_now[1] + (m + 1) * h * velocity[1])
+        values[m] = dx * dx + dy * dy - radius_sq
+    return weight * f, np.zeros(n), values, np.zeros((values.shape[0], n))
+
+
+@numba.njit(cache=True)
+def _minimise_standoff(arguments, initial, lo, hi, max_iterations, tolerance):
+    """``sqp.minimise`` of :func:`_standoff_form` with forward differences (as scipy's SLSQP took
+    them before).  The form is named here, not passed in: so it is part of this function's cache."""
+    return sqp.minimise(_standoff_form, arguments, initial, lo, hi, max_iterations, tolerance, True)
+
+
+@functools.cache
+def warm_up() -> None:
+    """Load the compiled plan kernels once per process, so that no re-plan's CPU time counts it."""
+    params = StandoffParams()
+    StandoffPlanner(params, Camera(max_range=params.camera_range)).plan(
+        np.array(params.aircraft1_start), np.diag([0.1, 0.1, 1.0, 1.0]), None, np.array(params.target_start),
+        np.array(params.target_velocity), 4, None, np.random.default_rng(0))
 
 
 def run_standoff(params: StandoffParams, rng: np.random.Generator, record: bool = False) -> tuple[dict[str, Any], dict[str, Any]]:

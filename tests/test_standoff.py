@@ -11,6 +11,7 @@ from arhc.standoff import (
     STANDOFF_HORIZON,
     StandoffParams,
     StandoffPlanner,
+    _standoff_form,
     bearing_row,
     cv_transition,
     predicted_trace,
@@ -113,3 +114,59 @@ def test_checkpoints_outside_imply_whole_path_outside():
         target = np.arange(n * dense + 1)[:, None] * h * velocity
         assert np.min(np.linalg.norm(path - target, axis=1)) >= p.standoff_radius
     assert kept > 100
+
+
+def test_compiled_plan_form_is_the_objective_and_the_standoff_gap():
+    p = StandoffParams()
+    planner = StandoffPlanner(p, Camera(max_range=p.camera_range))
+    rng = np.random.default_rng(3)
+    velocity = np.array(p.target_velocity, dtype=float)
+    for n in (1, 6, 20):
+        a = rng.normal(size=(4, 4))
+        base = propagated_trace(a @ a.T + np.eye(4), p.ts, n)
+        other = rng.uniform(1e-5, 1e-3, (1, n))
+        pose, target = np.array([rng.uniform(-80, 80), rng.uniform(-80, 80), rng.uniform(-np.pi, np.pi)]), rng.normal(size=2)
+        u = rng.uniform(-p.omega_max, p.omega_max, n)
+        target_path = target + np.arange(n + 1)[:, None] * p.ts * velocity
+        f, _, g, _ = _standoff_form(pose, p.speed, p.ts, target, velocity, base, other.sum(axis=0), p.w_info0 * p.ts / (n * p.ts),
+                                    SIGMA**2, planner._checkpoint_radius(velocity) ** 2, u)
+        assert f == pytest.approx(planner.objective(u, pose, base, other, target_path), rel=1e-12)
+        assert np.allclose(g, planner.standoff_gap(u, pose, target, velocity), rtol=1e-12, atol=1e-9)
+
+
+@pytest.mark.parametrize("weight_scale", [1.0, 1e8])
+def test_plans_reach_scipys_slsqp_optimum(monkeypatch, weight_scale: float):
+    """The compiled SQP (finite differences) against scipy's SLSQP (finite differences, the
+    standoff's optimiser before) from the same starts, on every plan problem of a 30 s mission.
+    At the mission's weights (objective ~1e-7) neither moves far from its start; with the weight
+    scaled by 1e8 both optimise (docs/design.md#cooperative-standoff)."""
+    from scipy.optimize import minimize
+
+    from arhc import standoff
+
+    problems = []
+
+    def recorded(arguments, initial, lo, hi, max_iterations, tolerance):
+        problems.append((arguments, initial, lo, hi))
+        return compiled(arguments, initial, lo, hi, max_iterations, tolerance)
+
+    compiled = standoff._minimise_standoff
+    monkeypatch.setattr(standoff, "_minimise_standoff", recorded)
+    run_standoff(StandoffParams(duration_s=30.0), np.random.default_rng(2))
+    close = moved = 0
+    for arguments, initial, lo, hi in problems:
+        arguments = arguments[:7] + (arguments[7] * weight_scale,) + arguments[8:]
+        x = compiled(arguments, initial, lo, hi, standoff.MAX_ITERATIONS, standoff.TOLERANCE)[0]
+        objective = lambda u: _standoff_form(*arguments, u)[0]  # noqa: E731
+        gap = lambda u: _standoff_form(*arguments, u)[2]  # noqa: E731
+        reference = minimize(objective, initial, method="SLSQP", bounds=list(zip(lo, hi)),
+                             constraints=[{"type": "ineq", "fun": gap}],
+                             options={"ftol": standoff.TOLERANCE, "maxiter": standoff.MAX_ITERATIONS})  # fmt: skip
+        if np.all(gap(reference.x) >= -1e-6):  # infeasible starts (inside the radius) fall back either way
+            met = np.all(gap(x) >= -1e-6)
+            close += bool(met and objective(x) <= objective(reference.x) + 0.01 * abs(objective(reference.x)))
+        else:
+            close += 1
+        moved += bool(np.max(np.abs(x - initial)) > 1e-3)
+    assert len(problems) >= 30 and close >= 0.98 * len(problems)
+    assert moved >= (0.5 * len(problems) if weight_scale > 1.0 else 0)
