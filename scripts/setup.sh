@@ -28,6 +28,6 @@ if ! covered; then
     -e ".[$(IFS=,; echo "${extras[*]}")]"
   { echo "$sources"; printf '%s\n' "${extras[@]}" | sort -u; } >"$stamp"
 fi
-# Compile the planner's numba kernels once (numba caches them beside the sources), so that the
+# Compile the planners' numba kernels once (numba caches them beside the sources), so that the
 # first jobs of a run do not each compile them (~35 s of one core); ~1 s once they are cached.
-.venv/bin/python -c "from arhc import numerics; numerics.apply(); from arhc.planner import warm_up; warm_up()"
+.venv/bin/python -c "from arhc import numerics; numerics.apply(); from arhc import planner, standoff; planner.warm_up(); standoff.warm_up()"
