@@ -27,9 +27,10 @@ Scalable unscented filter (docs/design.md#performance-targets: <= 3 ms CPU per s
   static); the vehicle-landmark cross-covariance goes through the statistical linearisation
   ``F = P_{f x} P_vv^{-1}`` (``P_vo <- F P_vo``), which equals the full-state unscented
   transform exactly.  The 23-point transform runs in one compiled (numba) kernel.
-* **update** — sigma points over ``s = [x, y, psi, visible landmarks]`` only, vectorised over
-  sigma points; the cross-covariance of the whole state with the bearings is the Gaussian
-  regression ``P_{x s} P_ss^{-1} P_sz``; then one rank-K update of ``P``.
+* **update** — sigma points over ``s = [x, y, psi, visible landmarks]`` only; the
+  cross-covariance of the whole state with the bearings is the Gaussian regression
+  ``P_{x s} P_ss^{-1} P_sz``; then one rank-K update of ``P``.  All but that rank-K update (BLAS,
+  ``O(K n^2)``) run in one compiled kernel, as do the linearity gate and ``P_rel``.
 * **landmark initialisation** — unscented transform of the inverse bearing model
   ``l = p + rho [cos(psi + z - v), sin(psi + z - v)]`` over ``[pose, v, rho]`` with a Gaussian
   range prior ``rho ~ N(r0, sigma_r^2)``; the cross-covariance with the rest of the state by
@@ -247,6 +248,203 @@ def _predict_in_place(x, P, n, mean, chol, motion, gyro, accel_x, accel_y, dt, s
     return True
 
 
+@numba.njit(cache=True)
+def _wrap(angle):
+    """``dynamics.wrap_angle`` on a scalar."""
+    return (angle + np.pi) % (2.0 * np.pi) - np.pi
+
+
+@numba.njit(cache=True)
+def _lower_cholesky(block, out):
+    """Lower Cholesky factor of ``block`` into ``out``; False if ``block`` is not positive definite."""
+    m = block.shape[0]
+    out[:, :] = 0.0
+    for j in range(m):
+        acc = block[j, j]
+        for k in range(j):
+            acc -= out[j, k] * out[j, k]
+        if not acc > 0.0:
+            return False
+        out[j, j] = np.sqrt(acc)
+        for i in range(j + 1, m):
+            acc = block[i, j]
+            for k in range(j):
+                acc -= out[i, k] * out[j, k]
+            out[i, j] = acc / out[j, j]
+    return True
+
+
+@numba.njit(cache=True)
+def _right_solve_lower_transpose(rhs, lower):
+    """``rhs L^-T`` ``(R, m)`` for lower-triangular ``L`` (``X L^T = rhs``, forward substitution per row)."""
+    rows, m = rhs.shape
+    out = np.empty((rows, m))
+    for r in range(rows):
+        for c in range(m):
+            acc = rhs[r, c]
+            for k in range(c):
+                acc -= out[r, k] * lower[c, k]
+            out[r, c] = acc / lower[c, c]
+    return out
+
+
+@numba.njit(cache=True)
+def _right_solve_lower(rhs, lower):
+    """``rhs L^-1`` ``(R, m)`` for lower-triangular ``L`` (``X L = rhs``, back substitution per row)."""
+    rows, m = rhs.shape
+    out = np.empty((rows, m))
+    for r in range(rows):
+        for c in range(m - 1, -1, -1):
+            acc = rhs[r, c]
+            for k in range(c + 1, m):
+                acc -= out[r, k] * lower[k, c]
+            out[r, c] = acc / lower[c, c]
+    return out
+
+
+@numba.njit(cache=True)
+def _linearity_ratios(x, P, rows):
+    """:meth:`BearingSlam._linearity_ratio` of each landmark row: ``|l - p| / sigma_max`` of ``Cov(q)``."""
+    out = np.empty(rows.shape[0])
+    index = np.empty(5, np.int64)
+    jac = np.zeros((2, 5))
+    for m in range(rows.shape[0]):
+        start = N_VEHICLE + 2 * rows[m]
+        dx, dy = x[start] - x[0], x[start + 1] - x[1]
+        index[0], index[1], index[2], index[3], index[4] = 0, 1, 2, start, start + 1
+        jac[0, 0], jac[1, 1], jac[0, 3], jac[1, 4] = -1.0, -1.0, 1.0, 1.0
+        jac[0, 2], jac[1, 2] = dy, -dx
+        world = np.zeros((2, 2))
+        for a in range(2):
+            for b in range(2):
+                acc = 0.0
+                for i in range(5):
+                    for j in range(5):
+                        acc += jac[a, i] * P[index[i], index[j]] * jac[b, j]
+                world[a, b] = acc
+        half_trace = 0.5 * (world[0, 0] + world[1, 1])
+        det = world[0, 0] * world[1, 1] - world[0, 1] * world[1, 0]
+        largest = half_trace + np.sqrt(max(half_trace * half_trace - det, 0.0))
+        out[m] = np.hypot(dx, dy) / np.sqrt(largest)
+    return out
+
+
+@numba.njit(cache=True)
+def _p_rel_blocks(P, rows):
+    """``P_pp + P_oo,i - P_po,i - P_po,i^T`` ``(K, 2, 2)`` of the landmark rows (the operations of the
+    numpy form, in its order)."""
+    out = np.empty((rows.shape[0], 2, 2))
+    for m in range(rows.shape[0]):
+        start = N_VEHICLE + 2 * rows[m]
+        for a in range(2):
+            for b in range(2):
+                out[m, a, b] = P[a, b] + P[start + a, start + b] - P[a, start + b] - P[b, start + a]
+    return out
+
+
+@numba.njit(cache=True)
+def _fuse_in_place(x, P, n, rows, bearings, sigma_sq, spread, w, gamma, landmarks_only):
+    """One joint unscented bearing update (:meth:`BearingSlam._fuse`) on the state arrays.
+
+    Sigma points over ``s = [x, y, psi, landmarks rows]`` (the Cholesky factor of ``P_ss``), the
+    bearings' moments and statistical linearisation ``A = P_zs P_ss^-1``, ``C = P_{x s} A^T`` and
+    the innovation covariance ``S``.  ``landmarks_only``: the Schmidt update of the landmark rows,
+    in place.  Otherwise the state moves by ``G S^-1/2 innovation`` and ``G = C S^-T/2`` is returned
+    for the rank-K downdate ``P -= G G^T`` (BLAS, by the caller).  Returns ``(ok, G)``; ``ok`` is
+    False, with ``x`` and ``P`` unchanged, if ``P_ss`` is not positive definite.
+    """
+    k = rows.shape[0]
+    dim = 3 + 2 * k
+    sub = np.empty(dim, np.int64)
+    sub[0], sub[1], sub[2] = 0, 1, 2
+    for m in range(k):
+        sub[3 + 2 * m], sub[4 + 2 * m] = N_VEHICLE + 2 * rows[m], N_VEHICLE + 2 * rows[m] + 1
+    block = np.empty((dim, dim))
+    for i in range(dim):
+        for j in range(dim):
+            block[i, j] = P[sub[i], sub[j]]
+    chol = np.empty((dim, dim))
+    if not _lower_cholesky(block, chol):
+        return False, np.empty((0, k))
+    n_sigma = 2 * dim + 1
+    deviations = np.empty((k, n_sigma))
+    central = np.empty(k)
+    point = np.empty(dim)
+    for j in range(n_sigma):
+        for i in range(dim):
+            offset = 0.0 if j == 0 else (spread * chol[i, j - 1] if j <= dim else -spread * chol[i, j - 1 - dim])
+            point[i] = x[sub[i]] + offset
+        for m in range(k):  # bearing_sigmas, then wrapped about the central point
+            bearing = np.arctan2(point[4 + 2 * m] - point[1], point[3 + 2 * m] - point[0]) - point[2]
+            if j == 0:
+                central[m] = bearing
+            deviations[m, j] = _wrap(bearing - central[m])
+    shift = np.zeros(k)
+    for m in range(k):
+        for j in range(1, n_sigma):
+            shift[m] += deviations[m, j]
+        shift[m] *= w
+    odd = np.empty((k, dim))
+    for m in range(k):
+        for i in range(dim):
+            odd[m, i] = (spread * w) * (deviations[m, 1 + i] - deviations[m, 1 + dim + i])
+    slope = _right_solve_lower(odd, chol)  # A = c w (dz(+) - dz(-)) L^-1  (K, dim)
+    innovation_cov = np.empty((k, k))
+    innovation = np.empty(k)
+    for a in range(k):
+        for b in range(k):
+            acc = 0.0
+            for j in range(n_sigma):
+                acc += deviations[a, j] * deviations[b, j]
+            innovation_cov[a, b] = w * acc + gamma * shift[a] * shift[b]
+        innovation_cov[a, a] += sigma_sq
+        innovation[a] = _wrap(bearings[a] - (central[a] + shift[a]))
+    cross = np.zeros((n, k))  # C = P_{x s} A^T
+    for r in range(n):
+        for i in range(dim):
+            p = P[r, sub[i]]
+            for m in range(k):
+                cross[r, m] += p * slope[m, i]
+    chol_s = np.empty((k, k))
+    _lower_cholesky(innovation_cov, chol_s)  # S = A P_ss A^T-like + sigma^2 I: positive definite
+    whitened = np.empty(k)  # S^-1/2 innovation
+    for a in range(k):
+        acc = innovation[a]
+        for b in range(a):
+            acc -= chol_s[a, b] * whitened[b]
+        whitened[a] = acc / chol_s[a, a]
+    if landmarks_only:
+        lm = sub[3:]
+        gain = _right_solve_lower(_right_solve_lower_transpose(cross[lm], chol_s), chol_s)  # K_l = C_l S^-1
+        updated = np.empty((2 * k, n))
+        for i in range(2 * k):
+            step = 0.0
+            for b in range(k):
+                step += gain[i, b] * innovation[b]
+            x[lm[i]] += step
+            for c in range(n):
+                acc = P[lm[i], c]
+                for b in range(k):
+                    acc -= gain[i, b] * cross[c, b]
+                updated[i, c] = acc
+        for i in range(2 * k):
+            for c in range(n):
+                P[lm[i], c] = updated[i, c]
+                P[c, lm[i]] = updated[i, c]
+        for i in range(2 * k):
+            for j in range(2 * k):
+                P[lm[i], lm[j]] = 0.5 * (updated[i, lm[j]] + updated[j, lm[i]])
+        return True, np.empty((0, k))
+    gain_root = _right_solve_lower_transpose(cross, chol_s)  # G = C S^-T/2, so that P -= G G^T
+    for r in range(n):
+        step = 0.0
+        for b in range(k):
+            step += gain_root[r, b] * whitened[b]
+        x[r] += step
+    x[2] = _wrap(x[2])
+    return True, gain_root
+
+
 def bearing_sigmas(sub: NDArray[np.float64]) -> NDArray[np.float64]:
     """Bearings of eq. 4 (unwrapped) ``(K, S)`` for columns ``[x, y, psi, x_1, y_1, ..., x_K, y_K]``.
 
@@ -416,9 +614,7 @@ class BearingSlam:
         return self._p_rel_rows(self._rows(ids))
 
     def _p_rel_rows(self, rows: NDArray[np.int64]) -> NDArray[np.float64]:
-        start = N_VEHICLE + 2 * rows
-        p_po = self._blocks(np.zeros_like(start), start)
-        return self._P[:2, :2] + self._blocks(start, start) - p_po - np.swapaxes(p_po, 1, 2)
+        return _p_rel_blocks(self._P, np.ascontiguousarray(rows, dtype=np.int64))
 
     # ------------------------------------------------------------------ numerics
     def _cholesky(self, index: NDArray[np.int64] | slice) -> NDArray[np.float64]:
@@ -525,45 +721,11 @@ class BearingSlam:
         Eq. 4 is a function of ``q = R(-psi) (l - p)`` only, so the spread of ``q`` (not of the
         world-frame ``l - p``, which also carries the heading uncertainty) decides how well the
         Gaussian linearisation holds.  ``Cov(q)`` is propagated to first order from the
-        ``[x, y, psi, l]`` block.
+        ``[x, y, psi, l]`` block; rotating back to the world frame keeps its eigenvalues and
+        removes ``psi`` from the Jacobian, ``R(psi) q = (l - p) - J (l - p) dpsi``
+        (:func:`_linearity_ratios`).
         """
-        start = N_VEHICLE + 2 * rows
-        dx = self._x[start] - self._x[0]
-        dy = self._x[start + 1] - self._x[1]
-        k = len(rows)
-        # Jacobian of R(psi) q = (l - p) - J (l - p) dpsi: rotating back to the world frame keeps
-        # the eigenvalues of Cov(q) and removes psi from the matrix.
-        jac = np.zeros((k, 2, 5))
-        jac[:, 0, 0], jac[:, 1, 1] = -1.0, -1.0
-        jac[:, 0, 3], jac[:, 1, 4] = 1.0, 1.0
-        jac[:, 0, 2], jac[:, 1, 2] = dy, -dx
-        index = np.concatenate([np.tile(np.arange(3), (k, 1)), np.stack([start, start + 1], axis=1)], axis=1)
-        block = self._P[index[:, :, None], index[:, None, :]]
-        world = jac @ block @ np.swapaxes(jac, 1, 2)
-        half_trace = 0.5 * (world[:, 0, 0] + world[:, 1, 1])
-        largest = half_trace + np.sqrt(np.maximum(half_trace**2 - np.linalg.det(world), 0.0))
-        return np.hypot(dx, dy) / np.sqrt(largest)
-
-    def _bearing_regression(
-        self, mean: NDArray[np.float64], chol: NDArray[np.float64]
-    ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
-        """Unscented moments of the bearings for ``s ~ N(mean, chol chol^T)``.
-
-        Returns the mean ``zbar`` (K,), the statistical linearisation ``A = P_zs P_ss^-1``
-        (K, dim) and the covariance ``P_zz`` (K, K) without the measurement noise.
-        """
-        dim = len(mean)
-        spread, w, gamma = _unscented_weights(dim)
-        sigmas = _sigma_offsets(chol, spread)
-        sigmas += mean[:, None]
-        predicted = bearing_sigmas(sigmas)
-        deviations = wrap_angle(predicted - predicted[:, :1])
-        shift = w * deviations.sum(axis=1)
-        # P_sz = c w L (dz(+) - dz(-))^T, hence A = c w (dz(+) - dz(-)) L^-1.
-        odd = (spread * w) * (deviations[:, 1 : dim + 1] - deviations[:, dim + 1 :])
-        slope = np.linalg.solve(chol.T, odd.T).T
-        cov = w * (deviations @ deviations.T) + gamma * np.outer(shift, shift)
-        return predicted[:, 0] + shift, slope, cov
+        return _linearity_ratios(self._x, self._P, np.ascontiguousarray(rows, dtype=np.int64))
 
     def _fuse(self, rows: NDArray[np.int64], bearings: NDArray[np.float64], landmarks_only: bool) -> None:
         """Joint unscented update with the bearings to landmarks ``rows`` (all in the state).
@@ -573,29 +735,21 @@ class BearingSlam:
         downdate ``P -= C S^-1 C^T``.  ``landmarks_only``: Schmidt update with gain on the
         landmark rows ``l`` only, ``P_{l,:} -= K_l C^T`` (the optimal gain under that
         constraint; exact cross-covariances, the other states keep estimate and covariance).
+        All but the downdate run in one compiled call (:func:`_fuse_in_place`).
         """
         n, k = self._n, len(rows)
-        start = N_VEHICLE + 2 * rows
-        sub = np.concatenate([np.arange(3), np.stack([start, start + 1], axis=1).ravel()])
-        zbar, slope, innovation_cov = self._bearing_regression(self._x[sub], self._cholesky(sub))
-        innovation_cov[range(k), range(k)] += self.camera.sigma**2
-        innovation = wrap_angle(bearings - zbar)
-        cross = self._P[:n, sub] @ slope.T
-        if landmarks_only:
-            lm = sub[3:]
-            gain = np.linalg.solve(innovation_cov, cross[lm].T).T
-            self._x[lm] += gain @ innovation
-            updated = self._P[lm, :n] - gain @ cross.T
-            self._P[lm, :n] = updated
-            self._P[:n, lm] = updated.T
-            block = updated[:, lm]
-            self._P[np.ix_(lm, lm)] = 0.5 * (block + block.T)
-            return
-        chol_s = np.linalg.cholesky(innovation_cov)
-        gain_root = np.linalg.solve(chol_s, cross.T).T  # C S^{-1/2}, so that P -= G G^T
-        self._x[:n] += gain_root @ np.linalg.solve(chol_s, innovation)
-        self._x[2] = wrap_angle(self._x[2])
-        self._P[:n, :n] -= gain_root @ gain_root.T  # G @ G.T is computed by syrk: exactly symmetric
+        spread, w, gamma = _unscented_weights(3 + 2 * k)
+        arguments = (np.ascontiguousarray(rows, dtype=np.int64), np.ascontiguousarray(bearings, dtype=np.float64),
+                     self.camera.sigma**2, spread, w, gamma, landmarks_only)  # fmt: skip
+        for attempt in range(2):
+            ok, gain_root = _fuse_in_place(self._x, self._P, n, *arguments)
+            if ok:
+                break
+            if attempt:
+                raise np.linalg.LinAlgError("the landmarks' covariance block is not positive definite after its repair")
+            self._repair()
+        if not landmarks_only:
+            self._P[:n, :n] -= gain_root @ gain_root.T  # G @ G.T is computed by syrk: exactly symmetric
 
     def _first_sight_ranges(self, bearings: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """Range prior ``(r0, sigma_r)`` per newly seen landmark from the detection geometry.

@@ -369,3 +369,69 @@ def test_monte_carlo_nees_is_consistent():
     epoch_landmarks = np.mean([m.mean() for _, m, _ in runs])
     for value in (final_position, final_landmarks, epoch_position, epoch_landmarks):
         assert lo <= value <= hi, (final_position, final_landmarks, epoch_position, epoch_landmarks, lo, hi)
+
+
+def _reference_fuse(x, P, rows, bearings, sigma, landmarks_only):
+    """The joint unscented bearing update written with numpy's linear algebra (sigma points over
+    ``[x, y, psi, landmarks rows]``, statistical linearisation, then the full or Schmidt update)."""
+    x, P = x.copy(), P.copy()
+    k = len(rows)
+    start = 8 + 2 * np.asarray(rows)
+    sub = np.concatenate([np.arange(3), np.stack([start, start + 1], axis=1).ravel()])
+    dim = len(sub)
+    spread, w, gamma = _unscented_weights(dim)
+    chol = np.linalg.cholesky(P[np.ix_(sub, sub)])
+    sigmas = x[sub][:, None] + np.hstack([np.zeros((dim, 1)), spread * chol, -spread * chol])
+    predicted = bearing_sigmas(sigmas)
+    deviations = wrap_angle(predicted - predicted[:, :1])
+    shift = w * deviations.sum(axis=1)
+    slope = np.linalg.solve(chol.T, ((spread * w) * (deviations[:, 1 : dim + 1] - deviations[:, dim + 1 :])).T).T
+    innovation_cov = w * deviations @ deviations.T + gamma * np.outer(shift, shift) + sigma**2 * np.eye(k)
+    innovation = wrap_angle(bearings - (predicted[:, 0] + shift))
+    cross = P[:, sub] @ slope.T
+    if landmarks_only:
+        lm = sub[3:]
+        gain = np.linalg.solve(innovation_cov, cross[lm].T).T
+        x[lm] += gain @ innovation
+        updated = P[lm] - gain @ cross.T
+        P[lm], P[:, lm] = updated, updated.T
+        P[np.ix_(lm, lm)] = 0.5 * (updated[:, lm] + updated[:, lm].T)
+        return x, P
+    gain = cross @ np.linalg.inv(innovation_cov)
+    x += gain @ innovation
+    x[2] = wrap_angle(x[2])
+    return x, P - gain @ cross.T
+
+
+@pytest.mark.parametrize("landmarks_only", [False, True])
+def test_compiled_fuse_is_the_unscented_update_written_with_numpy(landmarks_only: bool):
+    slam = _flown_filter()
+    rows = np.arange(len(slam.landmark_ids))[:4]
+    x, P = slam.x, slam.P
+    truth = bearing_sigmas(np.concatenate([x[:3], x[8:]])[:, None])[rows, 0]
+    bearings = wrap_angle(truth + np.random.default_rng(3).normal(0.0, 0.01, len(rows)))
+    expected_x, expected_P = _reference_fuse(x, P, rows, bearings, slam.camera.sigma, landmarks_only)
+    slam._fuse(rows, bearings, landmarks_only)
+    assert np.max(np.abs(slam.P - P)) > 1e-6  # the update did something
+    assert slam.x == pytest.approx(expected_x, rel=1e-9, abs=1e-9)
+    assert slam.P == pytest.approx(expected_P, rel=1e-8, abs=1e-10)
+    assert np.array_equal(slam.P, slam.P.T)
+
+
+def test_compiled_linearity_ratio_and_p_rel_are_their_numpy_forms():
+    slam = _flown_filter()
+    x, P = slam.x, slam.P
+    rows = np.arange(len(slam.landmark_ids))
+    start = 8 + 2 * rows
+    p_po = P[:2][:, np.stack([start, start + 1], axis=1)].transpose(1, 0, 2)  # (L, 2, 2) P[0:2, l_i]
+    p_oo = np.array([P[s : s + 2, s : s + 2] for s in start])
+    assert np.array_equal(slam.p_rel(), P[:2, :2] + p_oo - p_po - np.swapaxes(p_po, 1, 2))
+    d = x[8:].reshape(-1, 2) - x[:2]
+    jac = np.zeros((len(rows), 2, 5))
+    jac[:, 0, 0] = jac[:, 1, 1] = -1.0
+    jac[:, 0, 3] = jac[:, 1, 4] = 1.0
+    jac[:, 0, 2], jac[:, 1, 2] = d[:, 1], -d[:, 0]
+    index = np.concatenate([np.tile(np.arange(3), (len(rows), 1)), np.stack([start, start + 1], axis=1)], axis=1)
+    world = jac @ P[index[:, :, None], index[:, None, :]] @ np.swapaxes(jac, 1, 2)
+    largest = np.linalg.eigvalsh(world)[:, -1]
+    assert slam._linearity_ratio(rows) == pytest.approx(np.hypot(d[:, 0], d[:, 1]) / np.sqrt(largest), rel=1e-9)
