@@ -177,10 +177,12 @@ class ImuSimulator:
         body_accel = np.asarray(body_accel, dtype=float)
         if body_accel.shape != (2,):
             raise ValueError(f"body_accel must have shape (2,), got {body_accel.shape}")
-        imu, rng = self.imu, self._rng
-        gyro = float(turn_rate) + self._gyro_bias + imu.gyro_sigma * rng.standard_normal()
-        accel = body_accel + self._accel_bias + imu.accel_sigma * rng.standard_normal(2)
+        imu = self.imu
+        # one draw of the six normals: the same values, in the same order, as six separate draws
+        noise = self._rng.standard_normal(6)
+        gyro = float(turn_rate) + self._gyro_bias + imu.gyro_sigma * noise[0]
+        accel = body_accel + self._accel_bias + imu.accel_sigma * noise[1:3]
         root_dt = np.sqrt(dt)
-        self._gyro_bias += imu.gyro_bias_walk * root_dt * rng.standard_normal()
-        self._accel_bias = self._accel_bias + imu.accel_bias_walk * root_dt * rng.standard_normal(2)
+        self._gyro_bias += imu.gyro_bias_walk * root_dt * noise[3]
+        self._accel_bias = self._accel_bias + imu.accel_bias_walk * root_dt * noise[4:]
         return gyro, accel

@@ -11,6 +11,7 @@ from __future__ import annotations
 import zlib
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
@@ -41,13 +42,22 @@ class Forest:
         points = np.asarray(points, dtype=float)
         if len(self.positions) == 0:
             return np.full(points.shape[:-1], np.inf)
-        if points.ndim == 1:
-            # one point (the 20 Hz truth): the batch value below, bit for bit, without norm's overhead
-            # (the two squares summed as norm does, sqrt once after the minimum: monotone, correctly rounded)
-            squared = (points - self.positions) ** 2
-            return np.sqrt((squared[:, 0] + squared[:, 1]).min()) - self.trunk_radius
+        if points.ndim == 1 and points.shape == (2,):
+            # one point (the 20 Hz truth): the batch value below, bit for bit, in one compiled call
+            return _point_clearance(points[0], points[1], self.positions, self.trunk_radius)
         d = np.linalg.norm(points[..., None, :] - self.positions, axis=-1)
         return d.min(axis=-1) - self.trunk_radius
+
+
+@numba.njit(cache=True)
+def _point_clearance(x, y, positions, trunk_radius):
+    """``min_i ||(x, y) - positions_i|| - trunk_radius``: the two squares summed as ``norm`` does,
+    ``sqrt`` once after the minimum (monotone and correctly rounded, so the same bits)."""
+    nearest = np.inf
+    for i in range(positions.shape[0]):
+        dx, dy = x - positions[i, 0], y - positions[i, 1]
+        nearest = min(nearest, dx * dx + dy * dy)
+    return np.sqrt(nearest) - trunk_radius
 
 
 def make_forest(

@@ -35,3 +35,10 @@ def test_bad_input():
         seed_streams("forest", -1)
     with pytest.raises(ValueError, match="could not place"):
         make_forest(np.random.default_rng(0), n_trees=1000, min_spacing=20.0, max_tries=2000)
+
+
+def test_one_point_clearance_is_the_batch_value_bit_for_bit():
+    rng = np.random.default_rng(7)
+    forest = Forest(rng.uniform(-100.0, 100.0, (100, 2)), trunk_radius=0.5)
+    points = rng.uniform(-120.0, 120.0, (200, 2))
+    assert np.array_equal([forest.clearance(p) for p in points], forest.clearance(points))
