@@ -111,18 +111,67 @@ def mahalanobis_shapes(p_rel: ArrayLike, n_sigma: float = 3.0, r_safe: float = 4
     -------
     (M, 2, 2) matrices ``M_i^-1``.
     """
-    p_rel = np.asarray(p_rel, dtype=float)
+    p_rel = np.ascontiguousarray(p_rel, dtype=float)
     if p_rel.ndim != 3 or p_rel.shape[1:] != (2, 2):
         raise ValueError(f"p_rel must have shape (M, 2, 2), got {p_rel.shape}")
     if n_sigma <= 0.0 or r_safe < 0.0:
         raise ValueError(f"n_sigma must be > 0 and r_safe >= 0, got n_sigma={n_sigma}, r_safe={r_safe}")
-    eigval, eigvec = np.linalg.eigh(0.5 * (p_rel + np.swapaxes(p_rel, 1, 2)))
-    if np.any(eigval < -1e-12 * np.maximum(1.0, np.abs(eigval).max(initial=0.0))):
+    shapes, status = _mahalanobis_kernel(p_rel, float(n_sigma), float(r_safe))
+    if status == 1:
         raise ValueError("p_rel must be positive semi-definite")
-    semi_axes_sq = n_sigma**2 * np.clip(eigval, 0.0, None) + r_safe**2
-    if np.any(semi_axes_sq <= 0.0):
+    if status == 2:
         raise ValueError("r_safe = 0 with a singular p_rel gives a degenerate ellipse")
-    return np.einsum("mik,mk,mjk->mij", eigvec, 1.0 / semi_axes_sq, eigvec)
+    return shapes
+
+
+@numba.njit(cache=True)
+def _symmetric_eigenvalues(a, b, d):
+    """Eigenvalues ``(smallest, largest)`` of the symmetric ``[[a, b], [b, d]]`` in closed form."""
+    half_trace, half_gap = 0.5 * (a + d), 0.5 * (a - d)
+    radius = np.sqrt(half_gap * half_gap + b * b)
+    return half_trace - radius, half_trace + radius
+
+
+@numba.njit(cache=True)
+def _smallest_eigenvalues(shapes):
+    """Smallest eigenvalue of each symmetric 2x2 of ``shapes (M, 2, 2)``."""
+    out = np.empty(shapes.shape[0])
+    for i in range(shapes.shape[0]):
+        out[i] = _symmetric_eigenvalues(shapes[i, 0, 0], shapes[i, 0, 1], shapes[i, 1, 1])[0]
+    return out
+
+
+@numba.njit(cache=True)
+def _mahalanobis_kernel(p_rel, n_sigma, r_safe):
+    """``M_i^-1`` of eq. 39 in closed form: with the eigenvalues clipped at 0,
+    ``M_i = n_sigma^2 U diag(max(lambda, 0)) U^T + r_safe^2 I``, the 2x2 adjugate over the
+    determinant.  Status 1: not positive semi-definite (beyond rounding), 2: degenerate."""
+    m = p_rel.shape[0]
+    out = np.empty((m, 2, 2))
+    largest = 0.0
+    eigenvalues = np.empty((m, 2))
+    for i in range(m):
+        a, b, d = p_rel[i, 0, 0], 0.5 * (p_rel[i, 0, 1] + p_rel[i, 1, 0]), p_rel[i, 1, 1]
+        eigenvalues[i, 0], eigenvalues[i, 1] = _symmetric_eigenvalues(a, b, d)
+        largest = max(largest, abs(eigenvalues[i, 0]), abs(eigenvalues[i, 1]))
+    for i in range(m):
+        if eigenvalues[i, 0] < -1e-12 * max(1.0, largest):
+            return out, 1
+        a, b, d = p_rel[i, 0, 0], 0.5 * (p_rel[i, 0, 1] + p_rel[i, 1, 0]), p_rel[i, 1, 1]
+        low, high = eigenvalues[i, 0], eigenvalues[i, 1]
+        if high <= 0.0:  # both eigenvalues clip to 0
+            a = b = d = 0.0
+        elif low < 0.0:  # clip a rounding-negative eigenvalue: P - low v v^T = P - low (P - high I) / (low - high)
+            scale = low / (low - high)
+            a, b, d = a - scale * (a - high), b - scale * b, d - scale * (d - high)
+        m11 = n_sigma * n_sigma * a + r_safe * r_safe
+        m12 = n_sigma * n_sigma * b
+        m22 = n_sigma * n_sigma * d + r_safe * r_safe
+        det = m11 * m22 - m12 * m12
+        if not det > 0.0:
+            return out, 2
+        out[i, 0, 0], out[i, 0, 1], out[i, 1, 0], out[i, 1, 1] = m22 / det, -m12 / det, -m12 / det, m11 / det
+    return out, 0
 
 
 def _as_array(value: ArrayLike, name: str, shape: tuple[int | None, ...]) -> NDArray[np.float64]:
@@ -287,7 +336,7 @@ class CostModel:
         obstacles = problem.obstacles
         distance = np.linalg.norm(obstacles - problem.pose[:2], axis=1)
         # Farthest point of {d : d^T A d <= r^2} from its centre: r / sqrt(lambda_min(A)).
-        min_eig = np.linalg.eigvalsh(problem.shapes)[:, 0] if len(obstacles) else np.zeros(0)
+        min_eig = _smallest_eigenvalues(problem.shapes) if len(obstacles) else np.zeros(0)
         extent = np.sqrt(problem.r_barrier**2 / min_eig) if len(obstacles) else np.zeros(0)
         keep_safe = distance <= reach + extent if prune else np.ones(len(obstacles), bool)
         if weights.w_safe == 0.0:

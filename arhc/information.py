@@ -14,6 +14,7 @@ Everything is pure numpy and batched over leading axes; matrices are ``(..., n, 
 
 from __future__ import annotations
 
+import numba
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
@@ -65,6 +66,24 @@ def bearing_information(rel: ArrayLike, sigma: float) -> NDArray[np.float64]:
     cross = np.stack([-rel[..., 1], rel[..., 0]], axis=-1)  # r * [-sin, cos]
     scale = 1.0 / (r2 * r2 * sigma * sigma)
     return cross[..., :, None] * cross[..., None, :] * scale[..., None, None]
+
+
+def position_information_traces(p_rel: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``trace(P_rel,i^-1)`` of each ``(2, 2)`` covariance of ``p_rel (M, 2, 2)``: the A-criterion
+    (eq. 30) of each landmark's initial information (eq. 28), ``(a + d) / (a d - b c)``."""
+    p_rel = np.ascontiguousarray(p_rel, dtype=float)
+    if p_rel.ndim != 3 or p_rel.shape[1:] != (2, 2):
+        raise ValueError(f"p_rel must have shape (M, 2, 2), got {p_rel.shape}")
+    return _inverse_traces(p_rel)
+
+
+@numba.njit(cache=True)
+def _inverse_traces(p_rel):
+    out = np.empty(p_rel.shape[0])
+    for i in range(p_rel.shape[0]):
+        a, b, c, d = p_rel[i, 0, 0], p_rel[i, 0, 1], p_rel[i, 1, 0], p_rel[i, 1, 1]
+        out[i] = (a + d) / (a * d - b * c)
+    return out
 
 
 def initial_information(p0: ArrayLike) -> NDArray[np.float64]:

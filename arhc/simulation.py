@@ -16,6 +16,7 @@ from numpy.typing import NDArray
 
 from . import dynamics, horizon
 from .costs import PlanningProblem, Weights, mahalanobis_shapes
+from .information import position_information_traces
 from .planner import PlanResult, plan
 from .receding import ReplanSchedule
 from .results import SLAM_TRACE_KEYS, LegResult
@@ -130,7 +131,7 @@ class ClosedLoop:
         else:
             shapes = np.broadcast_to(np.eye(2), (len(means), 2, 2)).copy()
             r_barrier = cfg.r_safe
-        info_prior = np.trace(np.linalg.inv(p_rel), axis1=1, axis2=2) if len(means) else np.empty(0)
+        info_prior = position_information_traces(p_rel) if len(means) else np.empty(0)
         return PlanningProblem(
             pose=self.slam.pose.copy(),
             goal=self._goal(leg),
@@ -260,7 +261,7 @@ class ClosedLoop:
         """Instantaneous information cost ``W_info0/N sum_j 1/trace(P_rel,j^-1)`` (eq. 9 at one stage)."""
         if len(self.slam.landmark_ids) == 0:
             return 0.0
-        info = np.trace(np.linalg.inv(self.slam.p_rel()), axis1=1, axis2=2)
+        info = position_information_traces(self.slam.p_rel())
         return float(self.cfg.info_weight * np.mean(1.0 / info))
 
     def _snapshot(self) -> None:

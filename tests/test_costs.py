@@ -258,6 +258,24 @@ def test_mahalanobis_shape_semi_axes_eq39(angle: float) -> None:
     assert np.allclose(np.linalg.inv(shape), rotation @ np.diag(semi_axes**2) @ rotation.T)
 
 
+def test_mahalanobis_shapes_are_the_eigendecomposition_of_eq39_and_check_their_input() -> None:
+    rng = np.random.default_rng(12)
+    a = rng.normal(size=(200, 2, 2)) * rng.uniform(0.01, 10.0, (200, 1, 1))
+    p_rel = a @ np.swapaxes(a, 1, 2)
+    p_rel[:20] = np.einsum("mi,mj->mij", a[:20, 0], a[:20, 0])  # rank one: singular
+    p_rel[20] = -1e-14 * np.eye(2)  # rounding-negative: clipped to 0
+    values, vectors = np.linalg.eigh(p_rel)
+    semi_axes_sq = 9.0 * np.clip(values, 0.0, None) + 16.0
+    expected = np.einsum("mik,mk,mjk->mij", vectors, 1.0 / semi_axes_sq, vectors)
+    assert np.allclose(mahalanobis_shapes(p_rel, 3.0, 4.0), expected, rtol=1e-10, atol=1e-14)
+    with pytest.raises(ValueError, match="positive semi-definite"):
+        mahalanobis_shapes(-np.eye(2)[None])
+    with pytest.raises(ValueError, match="degenerate"):
+        mahalanobis_shapes(np.diag([1.0, 0.0])[None], r_safe=0.0)
+    with pytest.raises(ValueError, match=r"shape \(M, 2, 2\)"):
+        mahalanobis_shapes(np.eye(3)[None])
+
+
 def test_position_jacobian_and_constraints_match_finite_differences() -> None:
     rng = np.random.default_rng(3)
     problem = forest_problem(rng)

@@ -232,3 +232,12 @@ def test_predicted_information_rejects_bad_shapes(planning_problem):
         predicted_fim(p_rel_inv, obstacles, path[..., :2], SIGMA, 50.0, None)
     with pytest.raises(ValueError, match="p_rel_inv"):
         forest_information(p_rel_inv[..., 0], obstacles, path, SIGMA, 50.0, None)
+
+
+def test_position_information_traces_are_the_traces_of_the_inverses():
+    from arhc.information import position_information_traces
+
+    a = np.random.default_rng(4).normal(size=(50, 2, 2))
+    p_rel = a @ np.swapaxes(a, 1, 2) + 0.1 * np.eye(2)
+    expected = np.trace(np.linalg.inv(p_rel), axis1=1, axis2=2)
+    assert np.allclose(position_information_traces(p_rel), expected, rtol=1e-10)
