@@ -111,7 +111,7 @@ class PlanResult:
         ``cpu_s`` it does not depend on the machine or the interpreter.
     n_optimiser_evaluations : the part of ``n_evaluations`` the optimiser asked for.
     cpu_s : CPU time of the whole call (``time.process_time``), random search included.
-    poses : (N + 1, 3) predicted poses along ``turn_rates`` (index 0: the start pose).
+    problem : the problem planned for.
     backend : the backend used.
     message : the optimiser's last word (for logs).
     """
@@ -124,9 +124,15 @@ class PlanResult:
     n_evaluations: int
     n_optimiser_evaluations: int
     cpu_s: float
-    poses: NDArray[np.float64]
+    problem: PlanningProblem
     backend: str
     message: str
+
+    @functools.cached_property
+    def poses(self) -> NDArray[np.float64]:
+        """(N + 1, 3) predicted poses along ``turn_rates`` (index 0: the start pose), on demand:
+        only traces and tests look at them."""
+        return rollout(self.problem.pose, self.turn_rates, self.problem.speed, self.problem.ts)
 
 
 def plan(
@@ -217,7 +223,7 @@ def plan(
         n_evaluations=len(candidates) + n_optimiser_evaluations + 2 * n_starts_used + 1,
         n_optimiser_evaluations=n_optimiser_evaluations,
         cpu_s=time.process_time() - start,
-        poses=rollout(problem.pose, iterate, problem.speed, problem.ts),
+        problem=problem,
         backend=backend,
         message=message,
     )
@@ -292,14 +298,33 @@ def candidate_sequences(
     n_piecewise = n_random // 2
     values = rng.uniform(-omega, omega, (n_piecewise, 3))
     n_segments = rng.integers(1, 4, n_piecewise)
-    cuts = np.sort(rng.integers(1, max(n, 2), (n_piecewise, 2)), axis=1)
-    cuts[n_segments < 3, 1] = n
-    cuts[n_segments < 2, 0] = n
-    segment = (np.arange(n)[None, :] >= cuts[:, :1]).astype(int) + (np.arange(n)[None, :] >= cuts[:, 1:])
-    piecewise = np.take_along_axis(values, segment, axis=1)
+    cuts = rng.integers(1, max(n, 2), (n_piecewise, 2))
     n_smooth = n_random - n_piecewise
-    walk = rng.uniform(-omega, omega, (n_smooth, 1)) + np.cumsum(rng.normal(0.0, 0.3 * omega, (n_smooth, n)), axis=1)
-    return np.vstack(fixed + [piecewise, np.clip(walk, -omega, omega)])
+    walk_start, walk_steps = rng.uniform(-omega, omega, (n_smooth, 1)), rng.normal(0.0, 0.3 * omega, (n_smooth, n))
+    return np.vstack(fixed + [_random_sequences(values, n_segments, cuts, walk_start, walk_steps, n, omega)])
+
+
+@numba.njit(cache=True)
+def _random_sequences(values, n_segments, cuts, walk_start, walk_steps, n_stages, omega):
+    """The random candidates ``(P + S, N)`` from their draws: ``P`` piecewise-constant sequences
+    (segment ``s`` holds ``values[:, s]``; the sorted ``cuts`` start segments 2 and 3, the unused
+    ones moved past the end) and ``S`` random walks from ``walk_start`` with ``walk_steps``, clipped."""
+    n_piecewise, n_smooth = values.shape[0], walk_steps.shape[0]
+    out = np.empty((n_piecewise + n_smooth, n_stages))
+    for row in range(n_piecewise):
+        first, second = min(cuts[row, 0], cuts[row, 1]), max(cuts[row, 0], cuts[row, 1])
+        if n_segments[row] < 3:
+            second = n_stages
+        if n_segments[row] < 2:
+            first = n_stages
+        for k in range(n_stages):
+            out[row, k] = values[row, int(k >= first) + int(k >= second)]
+    for row in range(n_smooth):
+        total = 0.0
+        for k in range(n_stages):
+            total += walk_steps[row, k]  # the running sum, as np.cumsum adds
+            out[n_piecewise + row, k] = min(max(walk_start[row, 0] + total, -omega), omega)
+    return out
 
 
 @functools.lru_cache(maxsize=64)
