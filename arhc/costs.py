@@ -29,7 +29,9 @@ on the barrier boundary.
 Both evaluators run one compiled (numba) kernel for the terms: :func:`evaluate_batch` for
 many candidate sequences at once (no gradient; the random search) and :func:`evaluate` for one
 sequence with its gradient (the optimisers), each a few microseconds per sequence for 10
-stages x 50 obstacles, against ~100 us for the same in numpy.
+stages x 50 obstacles, against ~100 us for the same in numpy.  :func:`evaluate_lattice` gives
+:func:`evaluate_batch`'s values for the random search's lattice of manoeuvres, sharing the
+partial sums of common prefixes.
 """
 
 from __future__ import annotations
@@ -435,8 +437,9 @@ def _rollout_with_jacobian(pose, u, speed, ts):
 
 
 @numba.njit(cache=True)
-def _step_pose(x, y, psi, u_k, speed, ts):
-    """One stage of eq. 2 on scalars (the operations of :func:`_rollout_with_jacobian`)."""
+def step_pose(x, y, psi, u_k, speed, ts):
+    """One stage of eq. 2 on scalars (the operations of :func:`_rollout_with_jacobian`), for the
+    compiled kernels of both planners (this module's and :mod:`arhc.standoff`'s)."""
     phi = 0.5 * u_k * ts
     chord = speed * ts * _sinc_with_derivative(phi)[0]
     return x + chord * np.cos(psi + phi), y + chord * np.sin(psi + phi), psi + 2.0 * phi
@@ -561,7 +564,7 @@ def _batch_kernel(
         eta[:] = info_prior
         out[b, 2] = info_constant
         for k in range(n):
-            x, y, psi = _step_pose(x, y, psi, turn_rates[b, k], speed, ts)
+            x, y, psi = step_pose(x, y, psi, turn_rates[b, k], speed, ts)
             reached = _stage_terms(
                 k, n, turn_rates[b, k], x, y, psi, reached, goal, has_goal, goal_radius_sq, w_u, w_nav, w_goal, w_safe,
                 safe_positions, safe_shapes, r_barrier_sq, info_positions, info_scale, sigma_sq, max_range, half_fov,
@@ -607,7 +610,7 @@ def _lattice_kernel(
             for e in range(d):
                 first += block_lengths[e]
             for k in range(first, first + block_lengths[d]):
-                x, y, psi = _step_pose(x, y, psi, u_k, speed, ts)
+                x, y, psi = step_pose(x, y, psi, u_k, speed, ts)
                 reached = _stage_terms(
                     k, n, u_k, x, y, psi, reached, goal, has_goal, goal_radius_sq, w_u, w_nav, w_goal, w_safe,
                     safe_positions, safe_shapes, r_barrier_sq, info_positions, info_scale, sigma_sq, max_range, half_fov,

@@ -32,7 +32,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from . import dynamics, horizon, sqp
-from .costs import _step_pose
+from .costs import step_pose
 from .receding import ReplanSchedule
 from .results import STANDOFF_TRACE_KEYS, LegResult
 from .parameters import FRACTION, NON_NEGATIVE, POINT, POSITIVE, Choice, Param, Real, Rule, Vector, check_value
@@ -223,7 +223,7 @@ def _standoff_form(pose, speed, ts, target_now, velocity, base, other, weight, s
     per_stage = np.empty(n)  # sum of the bearing terms' traces at each stage (eq. 24)
     x, y, psi = pose[0], pose[1], pose[2]
     for k in range(n):
-        x, y, psi = _step_pose(x, y, psi, u[k], speed, ts)
+        x, y, psi = step_pose(x, y, psi, u[k], speed, ts)
         dx, dy = x - (target_now[0] + (k + 1) * ts * velocity[0]), y - (target_now[1] + (k + 1) * ts * velocity[1])
         per_stage[k] = (1.0 / max(dx * dx + dy * dy, 1e-6) + other[k]) / sigma_sq
     f = 0.0
@@ -237,7 +237,7 @@ def _standoff_form(pose, speed, ts, target_now, velocity, base, other, weight, s
     values = np.empty(CONSTRAINT_SUBSTEPS * n)
     x, y, psi = pose[0], pose[1], pose[2]
     for m in range(values.shape[0]):
-        x, y, psi = _step_pose(x, y, psi, u[m // CONSTRAINT_SUBSTEPS], speed, h)
+        x, y, psi = step_pose(x, y, psi, u[m // CONSTRAINT_SUBSTEPS], speed, h)
         dx, dy = x - (target_now[0] + (m + 1) * h * velocity[0]), y - (target_now[1] + (m + 1) * h * velocity[1])
         values[m] = dx * dx + dy * dy - radius_sq
     return weight * f, np.zeros(n), values, np.zeros((values.shape[0], n))
