@@ -202,53 +202,6 @@ def _vehicle_transform(
 
 
 @numba.njit(cache=True)
-def _predict_in_place(x, P, n, mean, chol, motion, gyro, accel_x, accel_y, dt, spread, w, gamma, process_var):
-    """One :meth:`BearingSlam.predict` on the state arrays, in place: the Cholesky factor of
-    ``P_vv`` into ``chol[:8, :8]`` (whose lower-right block holds the IMU noise), the unscented
-    transform of the vehicle step, the process noise ``process_var`` (per state, for this step),
-    the vehicle block and the cross-covariance ``F P_vo``; ``motion`` accumulates the estimated
-    displacement and heading change.  Returns False, with ``x`` and ``P`` unchanged, if ``P_vv`` is
-    not positive definite."""
-    nv = N_VEHICLE
-    for j in range(nv):
-        acc = P[j, j]
-        for k in range(j):
-            acc -= chol[j, k] * chol[j, k]
-        if not acc > 0.0:
-            return False
-        chol[j, j] = np.sqrt(acc)
-        for i in range(j + 1, nv):
-            acc = P[i, j]
-            for k in range(j):
-                acc -= chol[i, k] * chol[j, k]
-            chol[i, j] = acc / chol[j, j]
-    mean[:nv] = x[:nv]
-    accel = np.array([accel_x, accel_y])
-    predicted, cov, transition = _vehicle_transform(mean, chol, gyro, accel, dt, spread, w, gamma)
-    motion[0] += predicted[0] - x[0]
-    motion[1] += predicted[1] - x[1]
-    motion[2] += predicted[2] - x[2]
-    x[:nv] = predicted
-    x[2] = (predicted[2] + np.pi) % (2.0 * np.pi) - np.pi  # dynamics.wrap_angle
-    for i in range(nv):
-        cov[i, i] += process_var[i]
-    for i in range(nv):
-        for j in range(nv):
-            P[i, j] = 0.5 * (cov[i, j] + cov[j, i])
-    block = np.empty(nv)
-    for c in range(nv, n):  # F P_vo, column by column of the landmarks' cross-covariance
-        for k in range(nv):
-            block[k] = P[k, c]
-        for r in range(nv):
-            acc = 0.0
-            for k in range(nv):
-                acc += transition[r, k] * block[k]
-            P[r, c] = acc
-            P[c, r] = acc
-    return True
-
-
-@numba.njit(cache=True)
 def _wrap(angle):
     """``dynamics.wrap_angle`` on a scalar."""
     return (angle + np.pi) % (2.0 * np.pi) - np.pi
@@ -271,6 +224,43 @@ def _lower_cholesky(block, out):
             for k in range(j):
                 acc -= out[i, k] * out[j, k]
             out[i, j] = acc / out[j, j]
+    return True
+
+
+@numba.njit(cache=True)
+def _predict_in_place(x, P, n, mean, chol, motion, gyro, accel_x, accel_y, dt, spread, w, gamma, process_var):
+    """One :meth:`BearingSlam.predict` on the state arrays, in place: the Cholesky factor of
+    ``P_vv`` into ``chol[:8, :8]`` (whose lower-right block holds the IMU noise), the unscented
+    transform of the vehicle step, the process noise ``process_var`` (per state, for this step),
+    the vehicle block and the cross-covariance ``F P_vo``; ``motion`` accumulates the estimated
+    displacement and heading change.  Returns False, with ``x`` and ``P`` unchanged, if ``P_vv`` is
+    not positive definite."""
+    nv = N_VEHICLE
+    if not _lower_cholesky(P[:nv, :nv], chol[:nv, :nv]):
+        return False
+    mean[:nv] = x[:nv]
+    accel = np.array([accel_x, accel_y])
+    predicted, cov, transition = _vehicle_transform(mean, chol, gyro, accel, dt, spread, w, gamma)
+    motion[0] += predicted[0] - x[0]
+    motion[1] += predicted[1] - x[1]
+    motion[2] += predicted[2] - x[2]
+    x[:nv] = predicted
+    x[2] = _wrap(predicted[2])
+    for i in range(nv):
+        cov[i, i] += process_var[i]
+    for i in range(nv):
+        for j in range(nv):
+            P[i, j] = 0.5 * (cov[i, j] + cov[j, i])
+    block = np.empty(nv)
+    for c in range(nv, n):  # F P_vo, column by column of the landmarks' cross-covariance
+        for k in range(nv):
+            block[k] = P[k, c]
+        for r in range(nv):
+            acc = 0.0
+            for k in range(nv):
+                acc += transition[r, k] * block[k]
+            P[r, c] = acc
+            P[c, r] = acc
     return True
 
 
