@@ -450,10 +450,10 @@ def _terms(
     u, positions, headings, goal, has_goal, goal_radius_sq, w_u, w_nav, w_goal, w_safe,
     safe_positions, safe_shapes, r_barrier_sq,
     info_positions, info_prior, info_scale, info_constant, sigma_sq, max_range, half_fov,
-    parts, grad_p, gradient=True,
+    parts, grad_p,
 ):  # fmt: skip
-    """Terms of J into ``parts (4,)`` and, with ``gradient``, ``dJ/dp_n`` into ``grad_p (N, 2)``
-    (masks, active sets fixed).  The gradient never feeds the terms: without it they are the same bits."""
+    """Terms of J into ``parts (4,)`` and ``dJ/dp_n`` into ``grad_p (N, 2)`` (masks, active sets
+    fixed), obstacle by obstacle (the random search's kernels sum the same terms stage by stage)."""
     n = u.shape[0]
     parts[:] = 0.0
     grad_p[:, :] = 0.0
@@ -464,9 +464,8 @@ def _terms(
             w = w_nav + (w_goal if k == n - 1 else 0.0)
             ex, ey = positions[k, 0] - goal[0], positions[k, 1] - goal[1]
             parts[1] += w * (ex * ex + ey * ey)
-            if gradient:
-                grad_p[k, 0] += 2.0 * w * ex
-                grad_p[k, 1] += 2.0 * w * ey
+            grad_p[k, 0] += 2.0 * w * ex
+            grad_p[k, 1] += 2.0 * w * ey
             if ex * ex + ey * ey <= goal_radius_sq:
                 break  # terminal set reached: the leg ends here, later stages cost nothing
     for j in range(safe_positions.shape[0]):
@@ -476,9 +475,8 @@ def _terms(
             x = a11 * dx * dx + 2.0 * a12 * dx * dy + a22 * dy * dy
             if x <= r_barrier_sq:
                 parts[3] += w_safe * (r_barrier_sq - x)
-                if gradient:
-                    grad_p[k, 0] -= 2.0 * w_safe * (a11 * dx + a12 * dy)
-                    grad_p[k, 1] -= 2.0 * w_safe * (a12 * dx + a22 * dy)
+                grad_p[k, 0] -= 2.0 * w_safe * (a11 * dx + a12 * dy)
+                grad_p[k, 1] -= 2.0 * w_safe * (a12 * dx + a22 * dy)
     parts[2] = info_constant
     max_range_sq = max_range * max_range
     cos_half_fov = np.cos(half_fov)
@@ -499,10 +497,7 @@ def _terms(
                     gain[k] = 1.0 / (r_sq * sigma_sq)
             eta += gain[k]
             parts[2] += info_scale / eta
-            if gradient:
-                inv_eta_sq[k] = 1.0 / (eta * eta)
-        if not gradient:
-            continue
+            inv_eta_sq[k] = 1.0 / (eta * eta)
         # dJ/dgain_s = -info_scale * sum_{n>=s} 1/eta_n^2; dgain/dp = 2 gain (o - p) / r^2.
         tail = 0.0
         for k in range(n - 1, -1, -1):
