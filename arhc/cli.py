@@ -39,13 +39,40 @@ def _parser() -> argparse.ArgumentParser:
     return parser
 
 
-def _terminate(signum: int, frame: object) -> None:
-    raise SystemExit(128 + signum)  # unwinds like Ctrl-C, so temporary outputs are removed
+#: Signals received by this process's :func:`main`, also those whose exception a library swallowed
+#: (Python prints "Exception ignored" for one raised inside a ctypes callback, e.g. while numba
+#: compiles a kernel, and goes on).
+_RECEIVED: list[int] = []
+
+
+def _interrupt(signum: int) -> BaseException:
+    # SIGTERM unwinds like Ctrl-C, so temporary outputs are removed
+    return KeyboardInterrupt() if signum == signal.SIGINT else SystemExit(128 + signum)
+
+
+def _on_signal(signum: int, frame: object) -> None:
+    _RECEIVED.append(signum)
+    raise _interrupt(signum)
+
+
+def _raise_if_interrupted() -> None:
+    """Raise the interrupt of a signal received earlier whose exception did not reach us."""
+    if _RECEIVED:
+        raise _interrupt(_RECEIVED[0])
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     args = _parser().parse_args(argv)
-    signal.signal(signal.SIGTERM, _terminate)
+    _RECEIVED.clear()
+    previous = {signum: signal.signal(signum, _on_signal) for signum in (signal.SIGTERM, signal.SIGINT)}
+    try:
+        return _main(args)
+    finally:
+        for signum, handler in previous.items():
+            signal.signal(signum, handler)
+
+
+def _main(args: argparse.Namespace) -> int:
     try:
         if args.command == "fig4":
             return _fig4(args.out)
@@ -89,6 +116,7 @@ def _run(args: argparse.Namespace) -> int:
     try:
         run = run_scenario(args.scenario, args.setting, args.seed, params, record=args.trace is not None)
         writers = {"--trace": npz_writer(run.trace)} if args.trace is not None else {}
+        _raise_if_interrupted()  # an interrupt swallowed on the way still leaves nothing written
         outputs.commit({**writers, "--out": json_writer(run.result)})  # the result last: it marks completion
     except BaseException:
         outputs.discard()

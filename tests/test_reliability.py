@@ -173,6 +173,41 @@ def test_an_interrupted_run_leaves_nothing(tmp_path: Path, interrupt: signal.Sig
     assert left_behind(tmp_path) == []
 
 
+@pytest.mark.filterwarnings("ignore::pytest.PytestUnraisableExceptionWarning")  # the dropped exception, expected
+@pytest.mark.parametrize("interrupt", [signal.SIGINT, signal.SIGTERM])
+def test_an_interrupt_a_library_swallowed_still_leaves_nothing(tmp_path: Path, monkeypatch, interrupt: signal.Signals) -> None:
+    """A signal whose exception Python raises inside a ctypes callback is printed and dropped
+    ("Exception ignored on calling ctypes callback function": what numba's object-cache callback
+    does if the signal lands while it compiles); the run must still end as interrupted."""
+    import ctypes
+    import ctypes.util
+
+    from arhc import missions
+
+    libc = ctypes.CDLL(ctypes.util.find_library("c"))
+    compare = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_void_p)
+
+    def signalled_inside_a_callback(*args, **kwargs):
+        def callback(a, b):
+            signal.raise_signal(interrupt)  # the handler's exception is swallowed by ctypes
+            return 0
+
+        libc.qsort((ctypes.c_int * 2)(2, 1), 2, ctypes.sizeof(ctypes.c_int), compare(callback))
+        return run_scenario(*args, **kwargs)
+
+    run_scenario = missions.run_scenario
+    monkeypatch.setattr(missions, "run_scenario", signalled_inside_a_callback)
+    out = tmp_path / "new" / "run.json"
+    if interrupt == signal.SIGINT:
+        assert main(run_args(tmp_path, "--out", str(out))) == 130
+    else:
+        with pytest.raises(SystemExit) as exit_:
+            main(run_args(tmp_path, "--out", str(out)))
+        assert exit_.value.code == 128 + interrupt
+    assert left_behind(tmp_path) == []
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # main restored the handlers
+
+
 def test_damaged_result_is_named_with_its_fix(tmp_path: Path) -> None:
     good = tmp_path / "seed0000.json"
     assert main(run_args(tmp_path, "--out", str(good))) == 0
