@@ -582,9 +582,10 @@ def _lattice_kernel(
     instead of ``D L^D`` (780 against 2,500 for 5 levels and 4 blocks).
     """
     n_levels, depth = levels.shape[0], block_lengths.shape[0]
-    n = 0
-    for length in block_lengths:
-        n += length
+    first_stage = np.zeros(depth + 1, np.int64)  # of each block; the last entry is N
+    for d in range(depth):
+        first_stage[d + 1] = first_stage[d] + block_lengths[d]
+    n = first_stage[depth]
     n_info = info_positions.shape[0]
     # state[d]: after the first d blocks (x, y, psi, reached, then the 4 partial sums), and eta
     state = np.zeros((depth + 1, 8))
@@ -601,10 +602,7 @@ def _lattice_kernel(
             parts[:] = state[d, 4:]
             etas[d + 1] = etas[d]
             u_k = levels[digits[d]]
-            first = 0
-            for e in range(d):
-                first += block_lengths[e]
-            for k in range(first, first + block_lengths[d]):
+            for k in range(first_stage[d], first_stage[d + 1]):
                 x, y, psi = step_pose(x, y, psi, u_k, speed, ts)
                 reached = _stage_terms(
                     k, n, u_k, x, y, psi, reached, goal, has_goal, goal_radius_sq, w_u, w_nav, w_goal, w_safe,

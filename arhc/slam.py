@@ -397,12 +397,7 @@ def _fuse_in_place(x, P, n, rows, bearings, sigma_sq, spread, w, gamma, landmark
                 cross[r, m] += p * slope[m, i]
     chol_s = np.empty((k, k))
     _lower_cholesky(innovation_cov, chol_s)  # S = A P_ss A^T-like + sigma^2 I: positive definite
-    whitened = np.empty(k)  # S^-1/2 innovation
-    for a in range(k):
-        acc = innovation[a]
-        for b in range(a):
-            acc -= chol_s[a, b] * whitened[b]
-        whitened[a] = acc / chol_s[a, a]
+    whitened = _right_solve_lower_transpose(innovation[None, :], chol_s)[0]  # S^-1/2 innovation
     if landmarks_only:
         lm = sub[3:]
         gain = _right_solve_lower(_right_solve_lower_transpose(cross[lm], chol_s), chol_s)  # K_l = C_l S^-1
@@ -438,8 +433,8 @@ def _fuse_in_place(x, P, n, rows, bearings, sigma_sq, spread, w, gamma, landmark
 def bearing_sigmas(sub: NDArray[np.float64]) -> NDArray[np.float64]:
     """Bearings of eq. 4 (unwrapped) ``(K, S)`` for columns ``[x, y, psi, x_1, y_1, ..., x_K, y_K]``.
 
-    The filter's copy of ``sensors.Camera.bearings`` (the simulated truth), vectorised over the
-    sigma points of the unscented transform.
+    The filter's measurement model, ``sensors.Camera.bearings`` (the simulated truth) vectorised
+    over sigma points; :func:`_fuse_in_place` evaluates the same formula point by point.
     """
     return np.arctan2(sub[4::2] - sub[1], sub[3::2] - sub[0]) - sub[2]
 

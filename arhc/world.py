@@ -42,7 +42,7 @@ class Forest:
         points = np.asarray(points, dtype=float)
         if len(self.positions) == 0:
             return np.full(points.shape[:-1], np.inf)
-        if points.ndim == 1 and points.shape == (2,):
+        if points.shape == (2,):
             # one point (the 20 Hz truth): the batch value below, bit for bit, in one compiled call
             return _point_clearance(points[0], points[1], self.positions, self.trunk_radius)
         d = np.linalg.norm(points[..., None, :] - self.positions, axis=-1)
