@@ -8,6 +8,7 @@ length ``u1 * Ts * sinc(phi)`` and points along ``psi + phi`` with ``phi = u2 * 
 
 from __future__ import annotations
 
+import numba
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
@@ -39,17 +40,25 @@ def step(pose: ArrayLike, turn_rate: ArrayLike, speed: float, dt: float) -> NDAr
 
 
 def _step_one(pose: NDArray[np.float64], turn_rate: float, speed: float, dt: float) -> NDArray[np.float64]:
-    """:func:`step` of one pose with a scalar turn rate (the 20 Hz truth), ten times faster: the same
-    floating-point operations on scalars (:func:`sinc` included) with the same numpy ``sin`` and
-    ``cos`` (not ``math``'s: numpy may use other implementations, as it does for ``arctan2`` with
-    AVX-512)."""
-    x, y, psi = pose.tolist()
+    """:func:`step` of one pose with a scalar turn rate (the 20 Hz truth), ten times faster."""
+    return np.array(arc_step(pose[0], pose[1], pose[2], turn_rate, speed, dt))
+
+
+@numba.njit(cache=True)
+def arc_step(x: float, y: float, psi: float, turn_rate: float, speed: float, dt: float) -> tuple[float, float, float]:
+    """:func:`step` of one pose on scalars, compiled (the simulation's 20 Hz truth runs on it).
+
+    The same floating-point operations as the array form (:func:`sinc` included), and the same
+    ``sin`` and ``cos``: numba calls the C library's, as numpy does for float64 without its
+    AVX-512 loops (``arhc.numerics`` turns those off).
+    """
     phi = 0.5 * turn_rate * dt
     arg = np.pi * (phi / np.pi)
-    arg = arg if arg else SINC_ZERO_ARGUMENT
+    if arg == 0.0:
+        arg = SINC_ZERO_ARGUMENT
     chord = speed * dt * (np.sin(arg) / arg)
     heading = psi + phi
-    return np.array([x + chord * np.cos(heading), y + chord * np.sin(heading), psi + 2.0 * phi])
+    return x + chord * np.cos(heading), y + chord * np.sin(heading), psi + 2.0 * phi
 
 
 def rollout(pose0: ArrayLike, turn_rates: ArrayLike, speed: float, dt: float) -> NDArray[np.float64]:

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
@@ -144,24 +145,30 @@ def unicycle_specific_force(speed: float, turn_rate: float) -> NDArray[np.float6
 class ImuSimulator:
     """Biased, noisy IMU samples of the truth vehicle.
 
-    Holds the true biases: drawn from ``N(0, sigma0^2)`` at construction, then random walks.
+    Holds the true biases ``bias = [b_g, b_ax, b_ay]``: drawn from ``N(0, sigma0^2)`` at
+    construction, then random walks.
     """
 
     def __init__(self, imu: Imu, rng: np.random.Generator) -> None:
         self.imu = imu
         self._rng = rng
-        self._gyro_bias = imu.gyro_bias_sigma0 * rng.standard_normal()
-        self._accel_bias = imu.accel_bias_sigma0 * rng.standard_normal(2)
+        gyro_bias = imu.gyro_bias_sigma0 * rng.standard_normal()
+        self.bias = np.array([gyro_bias, *(imu.accel_bias_sigma0 * rng.standard_normal(2))])
 
     @property
     def gyro_bias(self) -> float:
         """Current true gyro bias [rad/s]."""
-        return float(self._gyro_bias)
+        return float(self.bias[0])
 
     @property
     def accel_bias(self) -> NDArray[np.float64]:
         """Current true accelerometer biases ``(2,)`` [m/s^2] (a copy)."""
-        return self._accel_bias.copy()
+        return self.bias[1:].copy()
+
+    def constants(self, dt: float) -> tuple[float, float, float, float]:
+        """``(gyro_sigma, accel_sigma, gyro walk, accel walk)`` of :func:`imu_sample` for samples ``dt`` apart."""
+        imu, root_dt = self.imu, np.sqrt(dt)
+        return imu.gyro_sigma, imu.accel_sigma, imu.gyro_bias_walk * root_dt, imu.accel_bias_walk * root_dt
 
     def measure(self, turn_rate: float, body_accel: ArrayLike, dt: float) -> tuple[float, NDArray[np.float64]]:
         """One sample: ``gyro = r + b_g + n_g``, ``accel = a + b_a + n_a``; then the biases walk over ``dt``.
@@ -177,12 +184,22 @@ class ImuSimulator:
         body_accel = np.asarray(body_accel, dtype=float)
         if body_accel.shape != (2,):
             raise ValueError(f"body_accel must have shape (2,), got {body_accel.shape}")
-        imu = self.imu
-        # one draw of the six normals: the same values, in the same order, as six separate draws
         noise = self._rng.standard_normal(6)
-        gyro = float(turn_rate) + self._gyro_bias + imu.gyro_sigma * noise[0]
-        accel = body_accel + self._accel_bias + imu.accel_sigma * noise[1:3]
-        root_dt = np.sqrt(dt)
-        self._gyro_bias += imu.gyro_bias_walk * root_dt * noise[3]
-        self._accel_bias = self._accel_bias + imu.accel_bias_walk * root_dt * noise[4:]
-        return gyro, accel
+        gyro, accel_x, accel_y = imu_sample(float(turn_rate), body_accel[0], body_accel[1], self.bias, *self.constants(dt), noise)
+        return gyro, np.array([accel_x, accel_y])
+
+
+@numba.njit(cache=True)
+def imu_sample(turn_rate, accel_x, accel_y, bias, gyro_sigma, accel_sigma, gyro_walk, accel_walk, noise):
+    """One IMU sample ``(gyro, accel_x, accel_y)`` from six standard normals ``noise``; walks ``bias`` in place.
+
+    ``gyro = r + b_g + sigma_g n_0``, ``accel = a + b_a + sigma_a n_{1:3}``, then
+    ``b += walk sqrt(dt) n_{3:6}`` (``gyro_walk``, ``accel_walk`` are the walks times ``sqrt(dt)``).
+    """
+    gyro = turn_rate + bias[0] + gyro_sigma * noise[0]
+    accel_x = accel_x + bias[1] + accel_sigma * noise[1]
+    accel_y = accel_y + bias[2] + accel_sigma * noise[2]
+    bias[0] += gyro_walk * noise[3]
+    bias[1] += accel_walk * noise[4]
+    bias[2] += accel_walk * noise[5]
+    return gyro, accel_x, accel_y

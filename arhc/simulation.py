@@ -11,18 +11,20 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
+import numba
 import numpy as np
 from numpy.typing import NDArray
 
-from . import dynamics, horizon
+from . import horizon
 from .costs import PlanningProblem, Weights, mahalanobis_shapes
 from .information import position_information_traces
 from .planner import PlanResult, plan
 from .receding import ReplanSchedule
 from .results import SLAM_TRACE_KEYS, LegResult
-from .sensors import Camera, Imu, ImuSimulator
-from .slam import BearingSlam, vehicle_prior_covariance
-from .world import Forest
+from .dynamics import arc_step
+from .sensors import Camera, Imu, ImuSimulator, imu_sample
+from .slam import BearingSlam, predict_in_place, vehicle_prior_covariance
+from .world import _point_clearance
 
 
 @dataclass(frozen=True)
@@ -83,13 +85,6 @@ class GroundTruth:
     trunk_radius: float = 0.5
     prior_means: NDArray[np.float64] | None = None
     prior_covs: NDArray[np.float64] | None = None
-
-    def __post_init__(self) -> None:
-        self._forest = Forest(self.landmarks, self.trunk_radius)
-
-    def clearance(self, point: NDArray[np.float64]) -> float:
-        """Distance from ``point`` to the nearest true trunk surface [m] (``inf`` without landmarks)."""
-        return float(self._forest.clearance(point))
 
 
 class ClosedLoop:
@@ -165,48 +160,35 @@ class ClosedLoop:
     def fly_leg(self, leg_index: int) -> LegResult:
         """Fly one leg until its goal region is reached (estimate) or its time is up."""
         cfg, leg = self.cfg, self.cfg.legs[leg_index]
-        w_u0, w_nav0 = cfg.cost_weights
         goal_fixed = None if leg.goal is None else np.asarray(leg.goal, dtype=float)
         schedule = ReplanSchedule(cfg.setting, cfg.camera.max_range, cfg.ts, cfg.dt, cfg.control_fraction)
         current: PlanResult | None = None
         new_landmark = False
-        cost = info_cost = 0.0
-        collisions = violations = 0
-        min_clear = float("inf")
-        in_collision = False
-        reached = False
+        info_cost = 0.0
         start_t = self.t
-        for _ in range(int(round(leg.time_limit_s / cfg.dt))):
+        tally = np.array([0.0, np.inf, 0.0, 0.0, 0.0, 0.0])  # see _fly_steps
+        steps, n_steps = 0, int(round(leg.time_limit_s / cfg.dt))
+        while steps < n_steps:
             if current is None or schedule.due(new_landmark):
                 current = self._replan(leg, schedule, new_landmark, current)
                 new_landmark = False
-            u2 = float(current.turn_rates[schedule.stage(len(current.turn_rates))])
-            self._advance(u2)
-            schedule.advance()
-
-            position = self.true_pose[:2]
+            # up to the next event: the camera epoch, the end of the control horizon, the leg's end
+            block = min(n_steps - steps, schedule.steps_left, self.vision_every - self.step_index % self.vision_every)
             cost_goal = goal_fixed if goal_fixed is not None else self._goal(leg)
-            if cost_goal is None:
-                cost += w_u0 * u2**2
-            else:
-                ex, ey = (position - cost_goal).tolist()
-                cost += w_u0 * u2**2 + w_nav0 * (ex * ex + ey * ey)  # = np.sum(e ** 2): two terms, no order to keep
-            clear = self.truth.clearance(position)
-            min_clear = min(min_clear, clear)
-            violations += int(clear + self.truth.trunk_radius < cfg.r_safe)
-            if clear < 0 and not in_collision:
-                collisions += 1
-            in_collision = clear < 0
-
-            if self.step_index % self.vision_every == 0:
+            done, status = self._fly(block, current.turn_rates, schedule, cost_goal, leg, tally)
+            steps += done
+            if status == GOAL_REACHED:
+                break
+            if status == CAMERA_EPOCH:
                 new_landmark = len(self._vision()) > 0
                 info_cost += self.information_cost()
-            if leg.goal_radius is not None:
-                goal = self._goal(leg) if goal_fixed is None else goal_fixed
-                if np.linalg.norm(self.slam.pose[:2] - goal) <= leg.goal_radius:
-                    reached = True
-                    if leg.stop_at_goal:
-                        break
+                if leg.goal_radius is not None:
+                    goal = self._goal(leg) if goal_fixed is None else goal_fixed
+                    if np.linalg.norm(self.slam.pose[:2] - goal) <= leg.goal_radius:
+                        tally[REACHED] = 1.0
+                        if leg.stop_at_goal:
+                            break
+        cost, min_clear, violations, collisions, _, reached = tally.tolist()
         if self.record:  # the schedule's re-plan log, leg after leg
             self.log["replan_t"] += schedule.replan_times
             self.log["replan_horizon_s"] += schedule.horizons
@@ -220,28 +202,57 @@ class ClosedLoop:
             stage_evaluations=schedule.stage_evaluations,
             replans=schedule.replans,
             fallbacks=schedule.fallbacks,
-            reached=reached or leg.goal_radius is None,  # a fixed-duration leg always completes
-            collisions=collisions,
+            reached=bool(reached) or leg.goal_radius is None,  # a fixed-duration leg always completes
+            collisions=int(collisions),
             min_clearance_m=min_clear,
             sim_time_s=self.t - start_t,
             mean_horizon_s=schedule.mean_horizon_s,
             info_cost=info_cost,
-            safety_violation_steps=violations,
+            safety_violation_steps=int(violations),
         )
 
     # -- truth, sensors, estimator -----------------------------------------------------------------
-    def _advance(self, u2: float) -> None:
-        """One 20 Hz step: truth along the exact arc (eq. 2), IMU, SLAM prediction."""
-        cfg = self.cfg
-        self.true_pose = dynamics.step(self.true_pose, u2, cfg.speed, cfg.dt)
-        gyro, accel = self.imu.measure(u2, np.array([0.0, cfg.speed * u2]), cfg.dt)
-        self.slam.predict(gyro, accel, cfg.dt)
-        self.t += cfg.dt
-        self.step_index += 1
+    def _fly(
+        self, steps: int, turn_rates: NDArray[np.float64], schedule: ReplanSchedule, goal: NDArray[np.float64] | None,
+        leg: Leg, tally: NDArray[np.float64],
+    ) -> tuple[int, int]:
+        """Fly up to ``steps`` 20 Hz steps of the current plan in one compiled call (:func:`_fly_steps`).
+
+        Returns the steps flown and how the block ended.  The IMU noise of the block is drawn at
+        once, as the step-by-step draws would give it; a block cut short by the goal gives back
+        what it did not use, so the sensor stream goes on as if drawn step by step.
+        """
+        cfg, rng = self.cfg, self.rng_sensors
+        stream = rng.bit_generator.state
+        noise = rng.standard_normal((steps, 6))
+        record = np.empty((steps, 7))
+        goal_xy = np.zeros(2) if goal is None else goal
+        radius = -1.0 if leg.goal_radius is None else leg.goal_radius
+        flown, repaired_at = 0, -1
+        while True:
+            done, status, self.t, schedule.plan_age = _fly_steps(
+                turn_rates, cfg.ts, cfg.dt, cfg.speed, self.t, schedule.plan_age, self.step_index, self.vision_every,
+                self.true_pose, self.imu.bias, *self.imu.constants(cfg.dt), noise[flown:],
+                *self.slam.predict_state(cfg.dt), self.truth.landmarks, self.truth.trunk_radius, cfg.r_safe,
+                *cfg.cost_weights, goal is not None, goal_xy, radius, leg.stop_at_goal, tally, record[flown:],
+            )
+            self.step_index += done
+            flown += done
+            if status != PREDICT_FAILED:
+                break
+            if flown == repaired_at:  # the repaired covariance failed again
+                raise np.linalg.LinAlgError("the vehicle covariance is not positive definite after its repair")
+            self.slam.repair()
+            repaired_at = flown
+        schedule.steps_left -= flown
+        if flown < steps:
+            rng.bit_generator.state = stream
+            rng.standard_normal((flown, 6))
         if self.record:
-            self.log["t"].append(self.t)
-            self.log["true_pose"].append(self.true_pose.copy())
-            self.log["est_pose"].append(self.slam.pose.copy())
+            self.log["t"] += record[:flown, 0].tolist()
+            self.log["true_pose"] += list(record[:flown, 1:4])
+            self.log["est_pose"] += list(record[:flown, 4:7])
+        return flown, status
 
     def _vision(self) -> NDArray[np.int64]:
         """Camera epoch: measure, fuse, update the information-velocity estimate; return new ids."""
@@ -307,3 +318,70 @@ class ClosedLoop:
         out["trees"] = self.truth.landmarks
         return out
 
+
+#: How a block of :func:`_fly_steps` ended: all its steps flown; at a camera epoch (its last step);
+#: at the goal with ``stop_at_goal``; before a step whose prediction needs a covariance repair.
+BLOCK_FLOWN, CAMERA_EPOCH, GOAL_REACHED, PREDICT_FAILED = range(4)
+#: The leg's running tally in :func:`_fly_steps`: flown cost, least clearance, safety-violation
+#: steps, collisions, in a collision now, goal region entered (flags and counts as floats).
+COST, MIN_CLEARANCE, VIOLATIONS, COLLISIONS, IN_COLLISION, REACHED = range(6)
+
+
+@numba.njit(cache=True)
+def _fly_steps(
+    turn_rates, ts, dt, speed, t, plan_age, step_index, vision_every, true_pose, imu_bias, gyro_sigma, accel_sigma,
+    gyro_walk, accel_walk, noise, x, P, n, mean, chol, motion, spread, w, gamma, process_var, trees, trunk_radius,
+    r_safe, w_u0, w_nav0, has_goal, goal, goal_radius, stop_at_goal, tally, record,
+):
+    """The 20 Hz loop over the rows of ``noise``, one compiled call per block between events.
+
+    Each step flies the current plan's stage (``ReplanSchedule.stage``) on the true arc of eq. 2
+    (``dynamics.arc_step``), samples the IMU (``sensors.imu_sample``), predicts the SLAM
+    (``slam.predict_in_place``), adds the flown cost ``W_u0 u2^2 + W_nav0 |p - goal|^2`` and the
+    true clearance to ``tally``, and checks the estimate against the goal region (``goal_radius``
+    < 0: none).  ``record`` gets ``[t, true pose, estimated pose]`` of each step.  The step that
+    ends at a camera epoch (``step_index`` a multiple of ``vision_every``) ends the block before
+    its goal check, which follows the camera update.  The operations are those of the
+    step-by-step loop, in its order, so the results are the same bits.
+
+    Returns ``(steps flown, how the block ended, t, plan_age)``; ``true_pose``, ``imu_bias``, the
+    SLAM arrays and ``tally`` are updated in place.
+    """
+    n_stages = turn_rates.shape[0]
+    for k in range(noise.shape[0]):
+        u2 = turn_rates[min(int(plan_age / ts + 1e-9), n_stages - 1)]
+        px, py, psi = arc_step(true_pose[0], true_pose[1], true_pose[2], u2, speed, dt)
+        bias = imu_bias.copy()
+        gyro, accel_x, accel_y = imu_sample(u2, 0.0, speed * u2, bias, gyro_sigma, accel_sigma, gyro_walk, accel_walk, noise[k])
+        if not predict_in_place(x, P, n, mean, chol, motion, spread, w, gamma, process_var, gyro, accel_x, accel_y, dt):
+            return k, PREDICT_FAILED, t, plan_age  # this step not taken: the caller repairs P and goes on
+        true_pose[0], true_pose[1], true_pose[2] = px, py, psi
+        imu_bias[:] = bias
+        t += dt
+        step_index += 1
+        record[k, 0] = t
+        record[k, 1:4] = true_pose
+        record[k, 4:7] = x[:3]
+        plan_age += dt
+
+        if has_goal:
+            ex, ey = px - goal[0], py - goal[1]
+            tally[COST] += w_u0 * u2**2 + w_nav0 * (ex * ex + ey * ey)
+        else:
+            tally[COST] += w_u0 * u2**2
+        clear = _point_clearance(px, py, trees, trunk_radius) if trees.shape[0] else np.inf
+        tally[MIN_CLEARANCE] = min(tally[MIN_CLEARANCE], clear)
+        tally[VIOLATIONS] += clear + trunk_radius < r_safe
+        if clear < 0 and not tally[IN_COLLISION]:
+            tally[COLLISIONS] += 1
+        tally[IN_COLLISION] = clear < 0
+
+        if step_index % vision_every == 0:
+            return k + 1, CAMERA_EPOCH, t, plan_age
+        if goal_radius >= 0:
+            dx, dy = x[0] - goal[0], x[1] - goal[1]
+            if np.sqrt(dx * dx + dy * dy) <= goal_radius:
+                tally[REACHED] = 1.0
+                if stop_at_goal:
+                    return k + 1, GOAL_REACHED, t, plan_age
+    return noise.shape[0], BLOCK_FLOWN, t, plan_age

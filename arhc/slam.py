@@ -228,7 +228,7 @@ def _lower_cholesky(block, out):
 
 
 @numba.njit(cache=True)
-def _predict_in_place(x, P, n, mean, chol, motion, gyro, accel_x, accel_y, dt, spread, w, gamma, process_var):
+def predict_in_place(x, P, n, mean, chol, motion, spread, w, gamma, process_var, gyro, accel_x, accel_y, dt):
     """One :meth:`BearingSlam.predict` on the state arrays, in place: the Cholesky factor of
     ``P_vv`` into ``chol[:8, :8]`` (whose lower-right block holds the IMU noise), the unscented
     transform of the vehicle step, the process noise ``process_var`` (per state, for this step),
@@ -611,10 +611,10 @@ class BearingSlam:
             except np.linalg.LinAlgError:
                 if attempt:
                     raise
-                self._repair()
+                self.repair()
         raise AssertionError("unreachable")
 
-    def _repair(self) -> None:
+    def repair(self) -> None:
         """Project ``P`` onto the SPD cone (eigenvalue floor) and count it."""
         n = self._n
         values, vectors = np.linalg.eigh(self._P[:n, :n])
@@ -647,15 +647,22 @@ class BearingSlam:
         accel = np.asarray(accel, dtype=float)
         if accel.shape != (2,):
             raise ValueError(f"accel must have shape (2,), got {accel.shape}")
-        spread, w, gamma = _unscented_weights(N_VEHICLE + N_IMU_NOISE)
-        process_var = self._process_var * dt
         for attempt in range(2):
-            state = (self._x, self._P, self._n, self._predict_mean, self._predict_chol, self._motion)
-            if _predict_in_place(*state, float(gyro), float(accel[0]), float(accel[1]), float(dt), spread, w, gamma, process_var):
+            if predict_in_place(*self.predict_state(dt), float(gyro), float(accel[0]), float(accel[1]), float(dt)):
                 return
             if attempt:
                 raise np.linalg.LinAlgError("the vehicle covariance is not positive definite after its repair")
-            self._repair()
+            self.repair()
+
+    def predict_state(self, dt: float) -> tuple:
+        """The arrays and constants :func:`predict_in_place` takes before the IMU sample, for steps of ``dt``.
+
+        The arrays are the filter's own (updated in place); they are replaced when the map grows,
+        so a compiled caller takes them afresh after every :meth:`update`.
+        """
+        spread, w, gamma = _unscented_weights(N_VEHICLE + N_IMU_NOISE)
+        return (self._x, self._P, self._n, self._predict_mean, self._predict_chol, self._motion, spread, w, gamma,
+                self._process_var * dt)
 
     def update(self, ids: ArrayLike, bearings: ArrayLike) -> NDArray[np.int64]:
         """Fuse the bearings of known landmarks, then initialise the unseen ones from theirs.
@@ -732,7 +739,7 @@ class BearingSlam:
                 break
             if attempt:
                 raise np.linalg.LinAlgError("the landmarks' covariance block is not positive definite after its repair")
-            self._repair()
+            self.repair()
         if not landmarks_only:
             self._P[:n, :n] -= gain_root @ gain_root.T  # G @ G.T is computed by syrk: exactly symmetric
 

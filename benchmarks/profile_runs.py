@@ -32,12 +32,12 @@ from arhc import numerics  # before numpy: one thread, the same kernels as the r
 
 numerics.apply()
 
-from arhc import costs, slam
+from arhc import costs, simulation
 from arhc.missions import run_scenario
 
 KERNELS = {
     costs: ("_rollout_with_jacobian", "_terms", "_batch_kernel", "_lattice_kernel", "_chain_rule", "_constraint_kernel", "_constrained_form_kernel"),
-    slam: ("_predict_in_place",),
+    simulation: ("_fly_steps",),
 }
 
 
@@ -87,9 +87,9 @@ def breakdown(stats: pstats.Stats) -> list[tuple[str, float]]:
     search_batch = cum("arhc/costs.py", "evaluate_batch") + cum("arhc/costs.py", "evaluate_lattice")
     batch_kernels = kernels["_batch_kernel"] + kernels["_lattice_kernel"]
     search_starts = cum("arhc/planner.py", "distinct_starts")
-    planner_kernels = sum(v for k, v in kernels.items() if k != "_predict_in_place")
+    planner_kernels = sum(v for k, v in kernels.items() if k != "_fly_steps")
     other_kernels = planner_kernels - under - batch_kernels
-    predict = cum("arhc/slam.py", "predict")
+    steps = cum("arhc/simulation.py", "_fly")  # the 20 Hz blocks: truth, IMU, SLAM predict, tally
     vision = cum("arhc/simulation.py", "_vision")
     update = cum("arhc/slam.py", "update")
     fly = cum("arhc/simulation.py", "fly_leg")
@@ -107,11 +107,12 @@ def breakdown(stats: pstats.Stats) -> list[tuple[str, float]]:
         ("planner: rest of plan()",
          plan - compiled - driver - search_generation - search_batch - search_starts - other_kernels),
         ("planner: problem construction (_replan - plan)", replan - plan),
-        ("SLAM predict (kernel %.0f%%)" % (100 * kernels["_predict_in_place"] / max(predict, 1e-12)), predict),
+        ("20 Hz blocks: truth, IMU, SLAM predict, tally (kernel %.0f%%)" % (100 * kernels["_fly_steps"] / max(steps, 1e-12)),
+         steps),
         ("SLAM update", update),
         ("vision epoch besides the update (camera, rate)", vision - update),
         ("flown information cost (2 Hz)", flown_info),
-        ("per-step loop: truth, IMU, clearance, costs", fly - replan - predict - vision - flown_info),
+        ("leg loop between the blocks (events, goal checks)", fly - replan - steps - vision - flown_info),
         ("other (world, loop set-up, standoff)", total - fly),
     ]
     return [("total profiled", total)] + rows

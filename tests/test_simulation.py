@@ -86,15 +86,72 @@ def test_straight_line_bound_by_explicit_flight() -> None:
     assert straight_line_cost(5.0, 4.0, 10.0, 0.05, 0.0037) == 0.0  # already at the end test
 
 
-def test_truth_clearance_of_one_point_is_the_forests_bit_for_bit():
-    """GroundTruth.clearance (one point, every 20 Hz step) computes Forest.clearance in fewer operations."""
+def _loop_in_a_forest(**config) -> ClosedLoop:
     from arhc.world import make_forest
 
-    rng = np.random.default_rng(4)
-    forest = make_forest(rng)
-    truth = GroundTruth(forest.positions, forest.trunk_radius)
-    points = rng.uniform([-20.0, -120.0], [320.0, 120.0], (3000, 2))
-    points[:50] = forest.positions[:50] + rng.uniform(-1e-9, 1e-9, (50, 2))
-    points[50] = forest.positions[51]
-    expected = forest.clearance(points)
-    assert np.array_equal(np.array([truth.clearance(p) for p in points]), expected)
+    forest = make_forest(np.random.default_rng(7))
+    config = LoopConfig(legs=(Leg("there", (300.0, 0.0), 120.0, 4.0),), start_pose=(0.0, 0.0, 0.0),
+                        setting=horizon.TABLE2["Short"], weights=WEIGHTS, **config)
+    return ClosedLoop(config, GroundTruth(forest.positions, forest.trunk_radius), seed_streams("test", 3))
+
+
+def _fly_step_by_step(loop: ClosedLoop, turn_rates, schedule: ReplanSchedule, goal, goal_radius: float, steps: int):
+    """The 20 Hz loop written out with the models' own one-step functions (the reference of _fly_steps)."""
+    from arhc.dynamics import step
+    from arhc.world import Forest
+
+    cfg, forest = loop.cfg, Forest(loop.truth.landmarks, loop.truth.trunk_radius)
+    w_u0, w_nav0 = cfg.cost_weights
+    cost, min_clear, violations, collisions, in_collision = 0.0, np.inf, 0, 0, False
+    for flown in range(1, steps + 1):
+        u2 = float(turn_rates[schedule.stage(len(turn_rates))])
+        loop.true_pose = step(loop.true_pose, u2, cfg.speed, cfg.dt)
+        loop.slam.predict(*loop.imu.measure(u2, np.array([0.0, cfg.speed * u2]), cfg.dt), cfg.dt)
+        loop.t += cfg.dt
+        schedule.advance()
+        ex, ey = (loop.true_pose[:2] - goal).tolist()
+        cost += w_u0 * u2**2 + w_nav0 * (ex * ex + ey * ey)
+        clear = float(forest.clearance(loop.true_pose[:2]))
+        min_clear = min(min_clear, clear)
+        violations += int(clear + forest.trunk_radius < cfg.r_safe)
+        collisions += int(clear < 0 and not in_collision)
+        in_collision = clear < 0
+        if np.linalg.norm(loop.slam.pose[:2] - goal) <= goal_radius:
+            break
+    return flown, [cost, min_clear, violations, collisions, float(in_collision)]
+
+
+@pytest.mark.parametrize("case", ["flown", "repaired", "goal"])
+def test_the_compiled_20hz_block_is_the_step_by_step_loop_bit_for_bit(case: str) -> None:
+    """ClosedLoop._fly (one compiled call per block) against the loop of dynamics.step,
+    ImuSimulator.measure and BearingSlam.predict: the same truth, estimate, biases, tally and
+    sensor stream after the block; also when the vehicle covariance needs a repair, and when the
+    goal ends the block early (the unused IMU noise is given back to the stream)."""
+    import copy
+
+    loop = _loop_in_a_forest()
+    loop.true_pose = np.array([40.0, -3.0, 0.3])  # among trees
+    if case == "repaired":
+        loop.slam._P[0, 1] = loop.slam._P[1, 0] = 1.0  # |rho| > 1: P_vv indefinite
+    reference = copy.deepcopy(loop)
+    turn_rates = np.array([0.4, -0.7, 0.2])
+    goal = loop.slam.pose[:2] + (np.array([2.5, 0.0]) if case == "goal" else np.array([200.0, 0.0]))
+    radius, steps = 1.0, 9  # nine steps: the block ends before the camera epoch of step 10
+    schedules = [ReplanSchedule(horizon.TABLE2["Short"], 50.0, 0.5, 0.05) for _ in range(2)]
+    for schedule in schedules:
+        schedule.replanned(0.0, 3, False, 0.0, 0, 1, 0)
+
+    tally = np.array([0.0, np.inf, 0.0, 0.0, 0.0, 0.0])
+    leg = Leg("there", tuple(goal), 120.0, radius)
+    flown, status = loop._fly(steps, turn_rates, schedules[0], goal, leg, tally)
+    expected_flown, expected_tally = _fly_step_by_step(reference, turn_rates, schedules[1], goal, radius, steps)
+
+    assert (flown, status) == ((expected_flown, 2) if case == "goal" else (steps, 0))
+    assert flown < steps if case == "goal" else True
+    assert tally[:5].tolist() == expected_tally
+    assert np.array_equal(loop.true_pose, reference.true_pose)
+    assert np.array_equal(loop.slam.x, reference.slam.x) and np.array_equal(loop.slam.P, reference.slam.P)
+    assert np.array_equal(loop.imu.bias, reference.imu.bias)
+    assert (loop.t, schedules[0].plan_age, schedules[0].steps_left) == (reference.t, schedules[1].plan_age, schedules[1].steps_left)
+    assert loop.slam.repairs == reference.slam.repairs == (1 if case == "repaired" else 0)
+    assert loop.rng_sensors.standard_normal() == reference.rng_sensors.standard_normal()
