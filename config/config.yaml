@@ -21,7 +21,8 @@ seeds:
 # consecutive seed numbers (0-99, or 0-9, 10-19, ...) and writes one file per seed, so the seeds
 # of its kind must be whole blocks.  A job costs ~1 s of Python start-up and ~0.2 s of Snakemake's
 # CPU (docs/design.md#jobs): the main grid runs each (scenario, setting) in one job of 100 seeds
-# (29 jobs of 4-90 s, 2 cores busy to the end); the readings, with 10-20 seeds, in blocks of 10;
+# (29 jobs of 4-90 s, 2 cores busy to the end); the readings, with 10-20 seeds, in blocks of 10,
+# every setting of a scenario in one job (29 jobs instead of 132: one start-up per block);
 # traces in blocks of 10 (a block re-runs its unlisted seeds too: 14 short runs here).
 batch_size:
   grid: 100

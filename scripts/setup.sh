@@ -28,6 +28,8 @@ if ! covered; then
     -e ".[$(IFS=,; echo "${extras[*]}")]"
   { echo "$sources"; printf '%s\n' "${extras[@]}" | sort -u; } >"$stamp"
 fi
-# Compile the planners' numba kernels once (numba caches them beside the sources), so that the
-# first jobs of a run do not each compile them (~35 s of one core); ~1 s once they are cached.
-.venv/bin/python -c "from arhc import numerics; numerics.apply(); from arhc import planner, standoff; planner.warm_up(); standoff.warm_up()"
+# Compile the numba kernels once (numba caches them beside the sources), so that the first jobs
+# of a run do not each compile them (~45 s of one core); ~1.5 s once they are cached.  The short
+# navigation run compiles the SLAM's and the 20 Hz loop's kernels.
+.venv/bin/python -c "from arhc import numerics; numerics.apply(); from arhc import planner, standoff; planner.warm_up(); standoff.warm_up()
+from arhc.missions import run_scenario; run_scenario('nav-info', 'Short', 0, {'leg_time_limit_s': 10.0})"

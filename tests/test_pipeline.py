@@ -170,7 +170,8 @@ def test_a_figure_is_a_target_of_its_own() -> None:
 
 @pytest.mark.slow
 def test_every_reading_has_jobs_and_one_reading_seed_reruns_alone() -> None:
-    """`snakemake -n` plans every reading of the config; naming one reading's seed plans its block only."""
+    """`snakemake -n` plans every reading of the config; naming one reading's seed plans its block only
+    (every setting of the scenario, on the block's seeds)."""
     config = full_config()
     run = snakemake("--dry-run", "--forceall", "readings")
     assert run.returncode == 0, run.stderr
@@ -179,9 +180,10 @@ def test_every_reading_has_jobs_and_one_reading_seed_reruns_alone() -> None:
     assert planned == alternatives
     one = snakemake("--dry-run", "--forceall", "results/readings/range-gauss5/nav-info/Adapt2/seed0003.json")
     assert one.returncode == 0, one.stderr
-    assert job_counts(one.stdout) == {"simulate_reading": 1}
-    outputs = re.search(r"rule simulate_reading:.*?output: ([^\n]+)", one.stdout, re.S).group(1).split(", ")
-    assert outputs == [f"results/readings/range-gauss5/nav-info/Adapt2/seed000{k}.json" for k in range(10)]
+    assert job_counts(one.stdout) == {"simulate_reading_nav_info": 1}  # its block, every setting
+    outputs = re.search(r"rule simulate_reading_nav_info:.*?output: ([^\n]+)", one.stdout, re.S).group(1).split(", ")
+    settings = config["scenarios"]["nav-info"]["settings"]
+    assert outputs == [f"results/readings/range-gauss5/nav-info/{s}/seed000{k}.json" for s in settings for k in range(10)]
 
 
 @pytest.mark.slow

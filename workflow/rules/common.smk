@@ -247,10 +247,9 @@ def benchmark_files():
     files += [f"results/benchmarks/tables/summary-{scenario}.tsv" for scenario in SCENARIOS]
     files += [f"results/benchmarks/figures/{figure}.tsv" for figure in FIGURES]
     files += [
-        f"results/benchmarks/readings/{reading}/{scenario}/{setting}/block{block}.tsv"
+        f"results/benchmarks/readings/{reading}/{scenario}/block{block}.tsv"
         for reading in READINGS
         for scenario in READINGS[reading].scenarios
-        for setting in settings_of(scenario)
         for block in READING_BLOCKS.of(READINGS[reading].seeds)
     ]
     files += [f"results/benchmarks/readings/{reading}/claims.tsv" for reading in READINGS]
@@ -306,12 +305,6 @@ READINGS = readings_module.readings_of(config["readings"])
 TRACED_READING_SCENARIOS = ("intercept", "standoff")
 READING_RUN = "results/readings/{reading}/{scenario}/{setting}/seed{seed}.json"
 READING_TRACE = "results/readings/{reading}/{scenario}/{setting}/seed{seed}.npz"
-
-
-def reading_overrides(wildcards):
-    """Parameter overrides of one (reading, scenario): the scenario's, then the reading's."""
-    scenario_params = config["scenarios"][wildcards.scenario]["params"]
-    return readings_module.reading_params(scenario_params, READINGS[wildcards.reading])
 
 
 def reading_runs(reading, scenario, pattern=READING_RUN):

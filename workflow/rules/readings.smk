@@ -6,39 +6,62 @@ wildcard_constraints:
     reading=one_of(READINGS),
 
 
-rule simulate_reading:
-    """One block of seeds of one (reading, scenario, setting): one result JSON per seed."""
-    input:
-        code=SIMULATION_CODE,
-    output:
-        runs=READING_BLOCKS.outputs(READING_RUN),
-    log:
-        run="logs/readings/{reading}/{scenario}/{setting}/block{block}.log",
-        cpu="results/benchmarks/readings/{reading}/{scenario}/{setting}/block{block}.cpu",
-    benchmark:
-        "results/benchmarks/readings/{reading}/{scenario}/{setting}/block{block}.tsv"
-    wildcard_constraints:
-        scenario=one_of(set(SCENARIOS) - set(TRACED_READING_SCENARIOS)),
-        block=READING_BLOCKS.wildcard,
-    conda:
-        CONDA_ENV
-    threads: 1
-    resources:
-        runtime=lambda wildcards: 5 * READING_BLOCKS.size + 5,
-    params:
-        overrides=reading_overrides,
-        seeds=lambda wildcards: READING_BLOCKS.seeds(wildcards.block),
-    script:
-        "../scripts/simulate.py"
+def _reading_job(scenario):
+    """Outputs and parameters of one (reading, block) job of `scenario`: every setting of it.
+
+    A reading job runs all settings of its scenario on its block of seeds, so that the Python and
+    numba start-up (~2 s) is paid once per block, not once per setting (6x fewer jobs).  Every
+    (setting, seed) still has its own file, and naming one re-runs its block.
+    """
+    patterns = {"runs": READING_RUN} | ({"traces": READING_TRACE} if scenario in TRACED_READING_SCENARIOS else {})
+    outputs = {
+        kind: [
+            path
+            for setting in settings_of(scenario)
+            for path in READING_BLOCKS.outputs(pattern.replace("{scenario}", scenario).replace("{setting}", setting))
+        ]
+        for kind, pattern in patterns.items()
+    }
+    return outputs, {
+        "scenario": scenario,
+        "settings": settings_of(scenario),
+        "overrides": lambda wildcards: readings_module.reading_params(
+            config["scenarios"][scenario]["params"], READINGS[wildcards.reading]
+        ),
+        "seeds": lambda wildcards: READING_BLOCKS.seeds(wildcards.block),
+    }
 
 
-use rule simulate_reading as simulate_reading_traced with:
-    output:
-        runs=READING_BLOCKS.outputs(READING_RUN),
-        traces=READING_BLOCKS.outputs(READING_TRACE),
-    wildcard_constraints:
-        scenario=one_of(TRACED_READING_SCENARIOS),
-        block=READING_BLOCKS.wildcard,
+# One rule per scenario a reading affects (`simulate_reading_<scenario>`): a rule's outputs are
+# fixed patterns, and the scenarios have different settings.
+for _scenario in sorted({scenario for reading in READINGS.values() for scenario in reading.scenarios}):
+    _outputs, _params = _reading_job(_scenario)
+
+    rule:
+        """One block of seeds of one (reading, scenario), every setting: one result JSON (and, for
+        the scenarios whose claims read traces, one trace) per (setting, seed)."""
+        name:
+            f"simulate_reading_{_scenario.replace('-', '_')}"
+        input:
+            code=SIMULATION_CODE,
+        output:
+            **_outputs,
+        log:
+            run=f"logs/readings/{{reading}}/{_scenario}/block{{block}}.log",
+            cpu=f"results/benchmarks/readings/{{reading}}/{_scenario}/block{{block}}.cpu",
+        benchmark:
+            f"results/benchmarks/readings/{{reading}}/{_scenario}/block{{block}}.tsv"
+        wildcard_constraints:
+            block=READING_BLOCKS.wildcard,
+        conda:
+            CONDA_ENV
+        threads: 1
+        resources:
+            runtime=5 * READING_BLOCKS.size * len(_params["settings"]) + 5,
+        params:
+            **_params,
+        script:
+            "../scripts/simulate.py"
 
 
 rule aggregate_reading:

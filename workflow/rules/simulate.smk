@@ -40,6 +40,8 @@ rule simulate:
     resources:
         runtime=lambda wildcards: 2 * GRID_BLOCKS.size + 5,
     params:
+        scenario=lambda wildcards: wildcards.scenario,
+        settings=lambda wildcards: [wildcards.setting],
         overrides=lambda wildcards: config["scenarios"][wildcards.scenario]["params"],
         seeds=lambda wildcards: GRID_BLOCKS.seeds(wildcards.block),
     script:
@@ -67,6 +69,8 @@ rule trace:
     resources:
         runtime=lambda wildcards: 2 * TRACE_BLOCKS.size + 5,
     params:
+        scenario=lambda wildcards: wildcards.scenario,
+        settings=lambda wildcards: [wildcards.setting],
         overrides=lambda wildcards: config["scenarios"][wildcards.scenario]["params"],
         seeds=lambda wildcards: TRACE_BLOCKS.seeds(wildcards.block),
     script:

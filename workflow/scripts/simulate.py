@@ -1,4 +1,4 @@
-"""Simulate one block of seeds of one (scenario, setting); one result JSON (and trace) per seed.
+"""Simulate one block of seeds of one scenario, for one setting or several; one result JSON (and trace) per run.
 
 Each seed's line goes to the job's log and, as a short progress line, to Snakemake's console
 (the process's original stderr), so a block of seeds is not minutes of silence.  The job's CPU
@@ -18,13 +18,14 @@ from arhc.outputs import OutputSet, json_writer, npz_writer
 console = sys.__stderr__
 sys.stderr = sys.stdout = open(snakemake.log.run, "w", buffering=1)
 
-scenario, setting = snakemake.wildcards.scenario, snakemake.wildcards.setting
+scenario, settings = snakemake.params.scenario, snakemake.params.settings
 params = dict(snakemake.params.overrides)
 seeds, start = snakemake.params.seeds, time.monotonic()
 runs = list(snakemake.output.get("runs", snakemake.output))
 traces = list(snakemake.output.get("traces", [None] * len(runs)))
-label = " ".join(filter(None, [snakemake.wildcards.get("reading"), scenario, setting]))
-for done, (seed, out, trace) in enumerate(zip(seeds, runs, traces, strict=True), start=1):
+jobs = [(setting, seed) for setting in settings for seed in seeds]  # the order of the rule's outputs
+for done, ((setting, seed), out, trace) in enumerate(zip(jobs, runs, traces, strict=True), start=1):
+    label = " ".join(filter(None, [snakemake.wildcards.get("reading"), scenario, setting]))
     files = {"result": out} if trace is None else {"trace": trace, "result": out}
     outputs = OutputSet(files)  # checked before the run
     run = run_scenario(scenario, setting, seed, params, record=trace is not None)
@@ -33,7 +34,7 @@ for done, (seed, out, trace) in enumerate(zip(seeds, runs, traces, strict=True),
         writers = {"trace": npz_writer(run.trace), **writers}
     outputs.commit(writers)
     print(f"{label} seed {seed}: wall {run.result['wall_s']:.2f} s -> {out}")
-    left = (time.monotonic() - start) / done * (len(seeds) - done)
-    print(f"    {label} seed {seed} done ({done}/{len(seeds)} of the block, ~{left:.0f} s left in it)", file=console, flush=True)
+    left = (time.monotonic() - start) / done * (len(jobs) - done)
+    print(f"    {label} seed {seed} done ({done}/{len(jobs)} of the block, ~{left:.0f} s left in it)", file=console, flush=True)
 usage = resource.getrusage(resource.RUSAGE_SELF)
 Path(snakemake.log.cpu).write_text(f"{usage.ru_utime + usage.ru_stime:.3f}\n")
