@@ -307,6 +307,32 @@ READING_RUN = "results/readings/{reading}/{scenario}/{setting}/seed{seed}.json"
 READING_TRACE = "results/readings/{reading}/{scenario}/{setting}/seed{seed}.npz"
 
 
+def reading_job(scenario):
+    """Outputs and parameters of one (reading, block) job of `scenario`: every setting of it.
+
+    A reading job runs all settings of its scenario on its block of seeds, so that the Python and
+    numba start-up (~2 s) is paid once per block, not once per setting (6x fewer jobs).  Every
+    (setting, seed) still has its own file, and naming one re-runs its block.
+    """
+    patterns = {"runs": READING_RUN} | ({"traces": READING_TRACE} if scenario in TRACED_READING_SCENARIOS else {})
+    outputs = {
+        kind: [
+            path
+            for setting in settings_of(scenario)
+            for path in READING_BLOCKS.outputs(pattern.replace("{scenario}", scenario).replace("{setting}", setting))
+        ]
+        for kind, pattern in patterns.items()
+    }
+    return outputs, {
+        "scenario": scenario,
+        "settings": settings_of(scenario),
+        "overrides": lambda wildcards: readings_module.reading_params(
+            config["scenarios"][scenario]["params"], READINGS[wildcards.reading]
+        ),
+        "seeds": lambda wildcards: READING_BLOCKS.seeds(wildcards.block),
+    }
+
+
 def reading_runs(reading, scenario, pattern=READING_RUN):
     """Result JSON (or, with `pattern`, trace) of every (setting, seed) of one reading's scenario."""
     return run_files(scenario, READINGS[reading].seeds, pattern, reading=reading)

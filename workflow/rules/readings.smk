@@ -6,36 +6,10 @@ wildcard_constraints:
     reading=one_of(READINGS),
 
 
-def _reading_job(scenario):
-    """Outputs and parameters of one (reading, block) job of `scenario`: every setting of it.
-
-    A reading job runs all settings of its scenario on its block of seeds, so that the Python and
-    numba start-up (~2 s) is paid once per block, not once per setting (6x fewer jobs).  Every
-    (setting, seed) still has its own file, and naming one re-runs its block.
-    """
-    patterns = {"runs": READING_RUN} | ({"traces": READING_TRACE} if scenario in TRACED_READING_SCENARIOS else {})
-    outputs = {
-        kind: [
-            path
-            for setting in settings_of(scenario)
-            for path in READING_BLOCKS.outputs(pattern.replace("{scenario}", scenario).replace("{setting}", setting))
-        ]
-        for kind, pattern in patterns.items()
-    }
-    return outputs, {
-        "scenario": scenario,
-        "settings": settings_of(scenario),
-        "overrides": lambda wildcards: readings_module.reading_params(
-            config["scenarios"][scenario]["params"], READINGS[wildcards.reading]
-        ),
-        "seeds": lambda wildcards: READING_BLOCKS.seeds(wildcards.block),
-    }
-
-
 # One rule per scenario a reading affects (`simulate_reading_<scenario>`): a rule's outputs are
 # fixed patterns, and the scenarios have different settings.
 for _scenario in sorted({scenario for reading in READINGS.values() for scenario in reading.scenarios}):
-    _outputs, _params = _reading_job(_scenario)
+    _outputs, _params = reading_job(_scenario)
 
     rule:
         """One block of seeds of one (reading, scenario), every setting: one result JSON (and, for
