@@ -262,7 +262,7 @@ class ClosedLoop:
         ids, bearings = ids[near], bearings[near]
         # every epoch, also an empty one: the first-sight range prior uses the previous epoch's pose
         new_ids = self.slam.update(ids, bearings)
-        seen = np.setdiff1d(ids, new_ids)
+        seen = np.setdiff1d(ids, new_ids) if len(new_ids) else ids  # ids: ascending and distinct already
         self.rate.update(self.t, seen, self.slam.p_rel(seen) if len(seen) else np.empty((0, 2, 2)))
         if self.record:
             self._snapshot()
