@@ -51,6 +51,7 @@ rule claims:
         "logs/claims.log",
     benchmark:
         "results/benchmarks/claims.tsv"
+    priority: 1  # the longest job after the last simulation: before the tables and figures
     conda:
         CONDA_ENV
     params:

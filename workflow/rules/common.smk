@@ -57,6 +57,16 @@ GRID_BLOCKS, READING_BLOCKS, TRACE_BLOCKS = (SeedBlocks(kind) for kind in ("grid
 
 SCENARIOS = list(config["scenarios"])
 
+#: Snakemake `priority` of a scenario's simulation jobs: the longest start first, so that both
+#: cores stay busy to the end (longest processing time first).  CPU seconds per seed in the
+#: committed run: exploration 0.6, navigation 0.3-0.4, standoff 0.3, intercept 0.06.
+SIMULATION_PRIORITY = {"exploration": 2, "intercept": 0}  # every other scenario: 1
+
+
+def simulation_priority(wildcards):
+    return SIMULATION_PRIORITY.get(wildcards.scenario, 1)
+
+
 #: Software of every rule (see the file; the default profile runs in the project's venv).
 CONDA_ENV = "../envs/arhc.yaml"
 

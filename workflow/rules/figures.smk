@@ -20,6 +20,7 @@ rule fig04:
         "logs/figures/fig04.log",
     benchmark:
         "results/benchmarks/figures/fig04.tsv"
+    priority: 3  # no simulation input: early, so it never holds up the claims at the end
     conda:
         CONDA_ENV
     params:

@@ -27,6 +27,7 @@ for _scenario in sorted({scenario for reading in READINGS.values() for scenario 
             f"results/benchmarks/readings/{{reading}}/{_scenario}/block{{block}}.tsv"
         wildcard_constraints:
             block=READING_BLOCKS.wildcard,
+        priority: len(_params["settings"])  # the jobs of more settings (longer) first
         conda:
             CONDA_ENV
         threads: 1

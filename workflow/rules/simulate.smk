@@ -34,6 +34,7 @@ rule simulate:
         "results/benchmarks/simulate/{scenario}/{setting}/block{block}.tsv"
     wildcard_constraints:
         block=GRID_BLOCKS.wildcard,
+    priority: simulation_priority
     conda:
         CONDA_ENV
     threads: 1
