@@ -64,6 +64,17 @@ include: "workflow/rules/readings.smk"
 include: "workflow/rules/report.smk"
 
 
+# Snakemake (9.27) arms a non-daemon timer of one rate-limit window at every scheduler wake-up
+# (snakemake/snakemake#3744), and the finished process waits for the last of them: up to 30 s
+# per call of scripts/reproduce.sh.  Once the workflow has ended they have nothing to wake.
+onsuccess:
+    cancel_scheduler_timers()
+
+
+onerror:
+    cancel_scheduler_timers()
+
+
 # Every product is a direct input here, not only the report: Snakemake (>= 7.7) does not re-create
 # a deleted intermediate file while its consumers are up to date, but it does re-create a missing
 # input of the target rule and then re-runs what depends on it.  So deleting one seed's JSON (or

@@ -8,6 +8,7 @@ of legs flown one after the other with one persistent map.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -17,14 +18,14 @@ from numpy.typing import NDArray
 
 from . import horizon
 from .costs import PlanningProblem, Weights, mahalanobis_shapes
+from .dynamics import arc_step
 from .information import position_information_traces
 from .planner import PlanResult, plan
 from .receding import ReplanSchedule
 from .results import SLAM_TRACE_KEYS, LegResult
-from .dynamics import arc_step
 from .sensors import Camera, Imu, ImuSimulator, imu_sample
 from .slam import BearingSlam, predict_in_place, vehicle_prior_covariance
-from .world import _point_clearance
+from .world import _point_clearance, seed_streams
 
 
 @dataclass(frozen=True)
@@ -318,6 +319,27 @@ class ClosedLoop:
         out["trees"] = self.truth.landmarks
         return out
 
+
+
+@functools.cache
+def warm_up() -> None:
+    """Fly two camera epochs of a small loop (no planner) so that the compiled kernels of the
+    20 Hz loop, the SLAM (first sight, then a fused update) and the planning problem's shapes
+    are loaded, or compiled once into numba's cache.  ``planner.warm_up`` does the planner's,
+    independently: scripts/setup.sh runs the two in parallel.  Cached: runs once per process.
+    """
+    leg = Leg("warm-up", (100.0, 0.0), time_limit_s=10.0, goal_radius=4.0)
+    config = LoopConfig(legs=(leg,), start_pose=(0.0, 0.0, 0.0), setting=horizon.TABLE2["Short"], weights=Weights(),
+                        safety="mahalanobis")
+    loop = ClosedLoop(config, GroundTruth(np.array([[30.0, 3.0], [35.0, -4.0]])), seed_streams("warm-up", 0))
+    schedule = ReplanSchedule(config.setting, config.camera.max_range, config.ts, config.dt)
+    schedule.replanned(0.0, 3, False, 0.0, 0, 0, 0)
+    tally = np.array([0.0, np.inf, 0.0, 0.0, 0.0, 0.0])
+    for _ in range(2):
+        loop._fly(loop.vision_every, np.zeros(3), schedule, np.asarray(leg.goal), leg, tally)
+        loop._vision()
+    loop.information_cost()
+    loop._problem(leg, 3)
 
 #: How a block of :func:`_fly_steps` ended: all its steps flown; at a camera epoch (its last step);
 #: at the goal with ``stop_at_goal``; before a step whose prediction needs a covariance repair.

@@ -12,8 +12,8 @@ if (( $# )); then
     exit
 fi
 # A 30 s rate-limit window for the two long calls: Snakemake re-plans once per window for every job
-# finished so far (workflow/profiles/default/config.yaml), and a few hundred jobs finish here; the
-# cost is at most 30 s at the end of each call.
+# finished so far (workflow/profiles/default/config.yaml), and a few hundred jobs finish here.  The
+# Snakefile cancels the window's last timers when a call ends, so it exits at once.
 long=(--max-jobs-per-timespan 3000/30s)
 start=$SECONDS
 run "${long[@]}" grid

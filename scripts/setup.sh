@@ -24,12 +24,17 @@ covered() {
 if ! covered; then
   extras+=("${installed[@]}")   # keep what is there
   rm -f "$stamp"
-  .venv/bin/python -m pip install --quiet --disable-pip-version-check -c requirements.lock \
+  # --no-compile: Python byte-compiles the modules a process imports when it first imports them,
+  # not all of every package at install (44 s instead of 68 s here)
+  .venv/bin/python -m pip install --quiet --no-compile --disable-pip-version-check -c requirements.lock \
     -e ".[$(IFS=,; echo "${extras[*]}")]"
   { echo "$sources"; printf '%s\n' "${extras[@]}" | sort -u; } >"$stamp"
 fi
 # Compile the numba kernels once (numba caches them beside the sources), so that the first jobs
-# of a run do not each compile them (~45 s of one core); ~1.5 s once they are cached.  The short
-# navigation run compiles the SLAM's and the 20 Hz loop's kernels.
-.venv/bin/python -c "from arhc import numerics; numerics.apply(); from arhc import planner, standoff; planner.warm_up(); standoff.warm_up()
-from arhc.missions import run_scenario; run_scenario('nav-info', 'Short', 0, {'leg_time_limit_s': 10.0})"
+# of a run do not each compile them (~70 s of one core); ~1.5 s once they are cached.  The
+# planners' kernels and the closed loop's (SLAM, 20 Hz loop) compile in two processes at once.
+warm_up() { .venv/bin/python -c "from arhc import numerics; numerics.apply(); $1"; }
+warm_up "from arhc import planner, standoff; planner.warm_up(); standoff.warm_up()" &
+planners=$!
+warm_up "from arhc import simulation; simulation.warm_up()"
+wait "$planners"

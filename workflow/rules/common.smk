@@ -12,6 +12,15 @@ from pathlib import Path
 from arhc import manifest
 
 
+def cancel_scheduler_timers():
+    """Cancel the pending `threading.Timer`s of Snakemake's scheduler (see the Snakefile)."""
+    import threading
+
+    for thread in threading.enumerate():
+        if isinstance(thread, threading.Timer):
+            thread.cancel()
+
+
 def repo(path):
     """A file of the repository (code, paper values), by absolute path: outputs go to `output_dir`."""
     return str(Path(workflow.basedir) / path)

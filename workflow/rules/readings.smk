@@ -51,6 +51,7 @@ rule aggregate_reading:
         "logs/readings/{reading}/aggregate-{scenario}.log",
     benchmark:
         "results/benchmarks/readings/{reading}/aggregate-{scenario}.tsv"
+    priority: 10  # a reading's aggregates and claims as soon as its runs are done, between other readings' runs
     conda:
         CONDA_ENV
     script:
@@ -79,6 +80,7 @@ rule reading_claims:
         "logs/readings/{reading}/claims.log",
     benchmark:
         "results/benchmarks/readings/{reading}/claims.tsv"
+    priority: 10
     conda:
         CONDA_ENV
     params:
