@@ -24,12 +24,13 @@ covered() {
 if ! covered; then
   extras+=("${installed[@]}")   # keep what is there
   rm -f "$stamp"
-  # --no-compile: Python byte-compiles the modules a process imports when it first imports them,
-  # not all of every package at install (44 s instead of 68 s here)
-  .venv/bin/python -m pip install --quiet --no-compile --disable-pip-version-check -c requirements.lock \
+  .venv/bin/python -m pip install --quiet --disable-pip-version-check -c requirements.lock \
     -e ".[$(IFS=,; echo "${extras[*]}")]"
   { echo "$sources"; printf '%s\n' "${extras[@]}" | sort -u; } >"$stamp"
 fi
+# Byte-code of the package, written once: an environment with PYTHONDONTWRITEBYTECODE (this
+# machine's) never writes it on import, and every job would compile the sources again.
+.venv/bin/python -m compileall -q arhc >/dev/null
 # Compile the numba kernels once (numba caches them beside the sources), so that the first jobs
 # of a run do not each compile them (~70 s of one core); ~1.5 s once they are cached.  The
 # planners' kernels and the closed loop's (SLAM, 20 Hz loop) compile in two processes at once.
