@@ -25,7 +25,7 @@ from .receding import ReplanSchedule
 from .results import SLAM_TRACE_KEYS, LegResult
 from .sensors import Camera, Imu, ImuSimulator, imu_sample
 from .slam import BearingSlam, predict_in_place, vehicle_prior_covariance
-from .world import _point_clearance, seed_streams
+from .world import point_clearance, seed_streams
 
 
 @dataclass(frozen=True)
@@ -391,7 +391,7 @@ def _fly_steps(
             tally[COST] += w_u0 * u2**2 + w_nav0 * (ex * ex + ey * ey)
         else:
             tally[COST] += w_u0 * u2**2
-        clear = _point_clearance(px, py, trees, trunk_radius) if trees.shape[0] else np.inf
+        clear = point_clearance(px, py, trees, trunk_radius) if trees.shape[0] else np.inf
         tally[MIN_CLEARANCE] = min(tally[MIN_CLEARANCE], clear)
         tally[VIOLATIONS] += clear + trunk_radius < r_safe
         if clear < 0 and not tally[IN_COLLISION]:

@@ -44,13 +44,13 @@ class Forest:
             return np.full(points.shape[:-1], np.inf)
         if points.shape == (2,):
             # one point (the 20 Hz truth): the batch value below, bit for bit, in one compiled call
-            return _point_clearance(points[0], points[1], self.positions, self.trunk_radius)
+            return point_clearance(points[0], points[1], self.positions, self.trunk_radius)
         d = np.linalg.norm(points[..., None, :] - self.positions, axis=-1)
         return d.min(axis=-1) - self.trunk_radius
 
 
 @numba.njit(cache=True)
-def _point_clearance(x, y, positions, trunk_radius):
+def point_clearance(x, y, positions, trunk_radius):
     """``min_i ||(x, y) - positions_i|| - trunk_radius``: the two squares summed as ``norm`` does,
     ``sqrt`` once after the minimum (monotone and correctly rounded, so the same bits)."""
     nearest = np.inf

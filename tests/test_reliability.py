@@ -197,6 +197,7 @@ def test_an_interrupt_a_library_swallowed_still_leaves_nothing(tmp_path: Path, m
 
     run_scenario = missions.run_scenario
     monkeypatch.setattr(missions, "run_scenario", signalled_inside_a_callback)
+    handlers = [signal.getsignal(number) for number in (signal.SIGINT, signal.SIGTERM)]  # SIG_IGN under `cmd &`
     out = tmp_path / "new" / "run.json"
     if interrupt == signal.SIGINT:
         assert main(run_args(tmp_path, "--out", str(out))) == 130
@@ -205,7 +206,7 @@ def test_an_interrupt_a_library_swallowed_still_leaves_nothing(tmp_path: Path, m
             main(run_args(tmp_path, "--out", str(out)))
         assert exit_.value.code == 128 + interrupt
     assert left_behind(tmp_path) == []
-    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # main restored the handlers
+    assert [signal.getsignal(number) for number in (signal.SIGINT, signal.SIGTERM)] == handlers  # main restored them
 
 
 def test_damaged_result_is_named_with_its_fix(tmp_path: Path) -> None:

@@ -23,8 +23,8 @@ params = dict(snakemake.params.overrides)
 seeds, start = snakemake.params.seeds, time.monotonic()
 runs = list(snakemake.output.get("runs", snakemake.output))
 traces = list(snakemake.output.get("traces", [None] * len(runs)))
-jobs = [(setting, seed) for setting in settings for seed in seeds]  # the order of the rule's outputs
-for done, ((setting, seed), out, trace) in enumerate(zip(jobs, runs, traces, strict=True), start=1):
+pairs = [(setting, seed) for setting in settings for seed in seeds]  # the order of the rule's outputs
+for done, ((setting, seed), out, trace) in enumerate(zip(pairs, runs, traces, strict=True), start=1):
     label = " ".join(filter(None, [snakemake.wildcards.get("reading"), scenario, setting]))
     files = {"result": out} if trace is None else {"trace": trace, "result": out}
     outputs = OutputSet(files)  # checked before the run
@@ -34,7 +34,7 @@ for done, ((setting, seed), out, trace) in enumerate(zip(jobs, runs, traces, str
         writers = {"trace": npz_writer(run.trace), **writers}
     outputs.commit(writers)
     print(f"{label} seed {seed}: wall {run.result['wall_s']:.2f} s -> {out}")
-    left = (time.monotonic() - start) / done * (len(jobs) - done)
-    print(f"    {label} seed {seed} done ({done}/{len(jobs)} of the block, ~{left:.0f} s left in it)", file=console, flush=True)
+    left = (time.monotonic() - start) / done * (len(pairs) - done)
+    print(f"    {label} seed {seed} done ({done}/{len(pairs)} of the block, ~{left:.0f} s left in it)", file=console, flush=True)
 usage = resource.getrusage(resource.RUSAGE_SELF)
 Path(snakemake.log.cpu).write_text(f"{usage.ru_utime + usage.ru_stime:.3f}\n")
