@@ -71,7 +71,7 @@ from arhc.costs import (
     safety_constraints,
 )
 from arhc.costs import _constrained_form_kernel  # compiled into the SQP's entry (_minimise_constrained_form)
-from arhc.dynamics import SINC_ZERO_ARGUMENT, rollout
+from arhc.dynamics import arc_step, rollout
 
 BACKENDS = ("sqp", "sqp-fd", "slsqp", "slsqp-scipy", "slsqp-fd", "scp")
 #: How each SLSQP backend drives the optimiser (``_solve_slsqp``).
@@ -379,8 +379,8 @@ def _swerve_family(n_stages: int, omega_max: float) -> tuple[NDArray[np.float64]
 @numba.njit(cache=True)
 def _swerve_then_pursue_kernel(pose, goal, rates, durations, n_stages, omega, speed, ts):
     """Each sequence flown stage by stage: its rate while ``k < duration``, then pursuit (``goal``
-    NaN: straight).  The operations of ``dynamics.step`` and ``dynamics.wrap_angle`` on scalars, in
-    their order: the same bits as the numpy form it replaced (vectorised over the sequences, with
+    NaN: straight).  The operations of ``dynamics.step`` (``dynamics.arc_step``) and
+    ``dynamics.wrap_angle`` on scalars, in their order: the same bits as the numpy form it replaced (vectorised over the sequences, with
     ~20 array operations per stage it took 10x the time)."""
     u = np.empty((len(rates), n_stages))
     for row in range(len(rates)):
@@ -395,12 +395,7 @@ def _swerve_then_pursue_kernel(pose, goal, rates, durations, n_stages, omega, sp
                 wrapped = (bearing - psi + np.pi) % (2.0 * np.pi) - np.pi
                 rate = min(max(2.0 * wrapped / ts, -omega), omega)
             u[row, k] = rate
-            phi = 0.5 * rate * ts
-            arg = np.pi * (phi / np.pi)
-            arg = arg if arg != 0.0 else SINC_ZERO_ARGUMENT
-            chord = speed * ts * (np.sin(arg) / arg)
-            heading = psi + phi
-            x, y, psi = x + chord * np.cos(heading), y + chord * np.sin(heading), psi + 2.0 * phi
+            x, y, psi = arc_step(x, y, psi, rate, speed, ts)
     return u
 
 

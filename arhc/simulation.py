@@ -161,7 +161,6 @@ class ClosedLoop:
     def fly_leg(self, leg_index: int) -> LegResult:
         """Fly one leg until its goal region is reached (estimate) or its time is up."""
         cfg, leg = self.cfg, self.cfg.legs[leg_index]
-        goal_fixed = None if leg.goal is None else np.asarray(leg.goal, dtype=float)
         schedule = ReplanSchedule(cfg.setting, cfg.camera.max_range, cfg.ts, cfg.dt, cfg.control_fraction)
         current: PlanResult | None = None
         new_landmark = False
@@ -175,20 +174,17 @@ class ClosedLoop:
                 new_landmark = False
             # up to the next event: the camera epoch, the end of the control horizon, the leg's end
             block = min(n_steps - steps, schedule.steps_left, self.vision_every - self.step_index % self.vision_every)
-            cost_goal = goal_fixed if goal_fixed is not None else self._goal(leg)
-            done, status = self._fly(block, current.turn_rates, schedule, cost_goal, leg, tally)
+            done, status = self._fly(block, current.turn_rates, schedule, self._goal(leg), leg, tally)
             steps += done
             if status == GOAL_REACHED:
                 break
             if status == CAMERA_EPOCH:
                 new_landmark = len(self._vision()) > 0
                 info_cost += self.information_cost()
-                if leg.goal_radius is not None:
-                    goal = self._goal(leg) if goal_fixed is None else goal_fixed
-                    if np.linalg.norm(self.slam.pose[:2] - goal) <= leg.goal_radius:
-                        tally[REACHED] = 1.0
-                        if leg.stop_at_goal:
-                            break
+                if leg.goal_radius is not None and in_goal_region(self.slam.pose, self._goal(leg), leg.goal_radius):
+                    tally[REACHED] = 1.0
+                    if leg.stop_at_goal:
+                        break
         cost, min_clear, violations, collisions, _, reached = tally.tolist()
         if self.record:  # the schedule's re-plan log, leg after leg
             self.log["replan_t"] += schedule.replan_times
@@ -336,7 +332,7 @@ def warm_up() -> None:
     schedule.replanned(0.0, 3, False, 0.0, 0, 0, 0)
     tally = np.array([0.0, np.inf, 0.0, 0.0, 0.0, 0.0])
     for _ in range(2):
-        loop._fly(loop.vision_every, np.zeros(3), schedule, np.asarray(leg.goal), leg, tally)
+        loop._fly(loop.vision_every, np.zeros(3), schedule, loop._goal(leg), leg, tally)
         loop._vision()
     loop.information_cost()
     loop._problem(leg, 3)
@@ -347,6 +343,13 @@ BLOCK_FLOWN, CAMERA_EPOCH, GOAL_REACHED, PREDICT_FAILED = range(4)
 #: The leg's running tally in :func:`_fly_steps`: flown cost, least clearance, safety-violation
 #: steps, collisions, in a collision now, goal region entered (flags and counts as floats).
 COST, MIN_CLEARANCE, VIOLATIONS, COLLISIONS, IN_COLLISION, REACHED = range(6)
+
+
+@numba.njit(cache=True)
+def in_goal_region(estimate, goal, radius):
+    """The estimated position ``estimate[:2]`` within ``radius`` of ``goal`` (a leg's end, Sec. II)."""
+    dx, dy = estimate[0] - goal[0], estimate[1] - goal[1]
+    return np.sqrt(dx * dx + dy * dy) <= radius
 
 
 @numba.njit(cache=True)
@@ -400,10 +403,8 @@ def _fly_steps(
 
         if step_index % vision_every == 0:
             return k + 1, CAMERA_EPOCH, t, plan_age
-        if goal_radius >= 0:
-            dx, dy = x[0] - goal[0], x[1] - goal[1]
-            if np.sqrt(dx * dx + dy * dy) <= goal_radius:
-                tally[REACHED] = 1.0
-                if stop_at_goal:
-                    return k + 1, GOAL_REACHED, t, plan_age
+        if goal_radius >= 0 and in_goal_region(x, goal, goal_radius):
+            tally[REACHED] = 1.0
+            if stop_at_goal:
+                return k + 1, GOAL_REACHED, t, plan_age
     return noise.shape[0], BLOCK_FLOWN, t, plan_age
