@@ -1,7 +1,7 @@
 """Physical lower bound of a leg's final trajectory cost (Tables 2 and 4), from the geometry alone.
 
 The final trajectory cost of a leg is ``sum_k W_u0 u2_k^2 + W_nav0 |p_k - g|^2`` over the 20 Hz
-steps (docs/design.md#final-trajectory-cost-and-compute-effort).  At speed ``V`` the distance
+steps (docs/readings.md#final-trajectory-cost-and-compute-effort).  At speed ``V`` the distance
 to the goal after ``k`` steps is at least ``D - V dt k`` whatever the path, the control term is
 ``>= 0``, and the leg cannot end while the true distance exceeds the goal radius plus the
 estimation error allowed for the (estimate-based) end test.  Summing the navigation term of

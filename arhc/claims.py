@@ -772,7 +772,7 @@ def _between(scenario: str, metric: str = "comp_s") -> Order:
 
 
 #: Measures of compute the compute claims are judged on (claim id suffix -> leg metric, its words):
-#: CPU seconds of this implementation, and its work counted (docs/design.md#compute-counted);
+#: CPU seconds of this implementation, and its work counted (docs/readings.md#compute-counted);
 #: stage-evaluations are the measure that corresponds to the paper's Matlab seconds.
 COMPUTE_MEASURES = {
     "": ("comp_s", "planner CPU seconds (they move with the machine and its load; the counts do not)"),

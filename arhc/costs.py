@@ -1,7 +1,7 @@
 """The ARHC objective (paper eqs. 6-11, 32-33, 37-39) and its analytic gradient.
 
 The decision variables are the turn rates ``u2`` of the ``N`` planner stages (speed fixed,
-docs/design.md#speed-and-turn-rate-control).  Positions ``p_1..p_N`` follow eq. 2 from the current estimated pose
+docs/readings.md#speed-and-turn-rate-control).  Positions ``p_1..p_N`` follow eq. 2 from the current estimated pose
 (certainty equivalence).  With ``w_*`` the weights of eq. 37 (``w_u, w_nav, w_info`` scaled
 by ``Ts/T_h``; ``w_goal, w_safe`` not):
 
@@ -794,7 +794,7 @@ def safety_constraints(
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Barrier region as inequality constraints ``d^T A d / r_barrier^2 - 1 >= 0``.
 
-    The exact-penalty counterpart of ``J_safe`` (docs/design.md#safety-barrier-eqs-10-11-38-39): a plan satisfying every
+    The exact-penalty counterpart of ``J_safe`` (docs/readings.md#safety-barrier-eqs-10-11-38-39): a plan satisfying every
     constraint has ``J_safe = 0``.  Returns the values ``(K,)`` and Jacobian ``(K, N)`` for the
     ``(stage, obstacle)`` pairs given (stage 0-based, obstacle indexes ``model.safe_positions``).
     """

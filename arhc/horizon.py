@@ -1,6 +1,6 @@
 """Adaptive planning and control horizons and re-plan triggers (paper Sec. IV, eqs. 34-36).
 
-Reading of eq. 34 (docs/design.md#adaptive-horizon-eq-34-table-2): with Table 2's weights the printed
+Reading of eq. 34 (docs/readings.md#adaptive-horizon-eq-34-table-2): with Table 2's weights the printed
 ``max(w1 r/u_eff, w2 r/u_hat)`` would make every adaptive setting identical to Long, so the
 weights are swapped onto the terms the text describes::
 
@@ -54,7 +54,7 @@ def effective_speed(speed_hat: float, uncertainty_rate: float, w3: float, magnit
     """Effective speed ``u_eff = u_hat + w3 d/dt sqrt(trace P_rel)`` (eq. 35), clamped to ``>= u_hat``.
 
     ``uncertainty_rate`` is the time derivative of the mean ``sqrt(trace P_rel,i)`` over the
-    landmarks in view (docs/design.md#effective-speed-eq-35); it is ``<= 0`` for static landmarks (eq. 36), and the clamp
+    landmarks in view (docs/readings.md#effective-speed-eq-35); it is ``<= 0`` for static landmarks (eq. 36), and the clamp
     keeps an occasional growth (vehicle drift) from lengthening the horizon beyond Long.
 
     With ``magnitude=True`` the rate enters by its size, ``u_eff = u_hat + |w3| |rate|``: for a
@@ -104,7 +104,7 @@ class UncertaintyRate:
     """Backward-difference estimate of ``d/dt mean_i sqrt(trace P_rel,i)`` over landmarks in view.
 
     Only landmarks seen at both of the last two vision epochs enter the difference, so a
-    landmark appearing or leaving the view does not fake a jump (docs/design.md#effective-speed-eq-35).
+    landmark appearing or leaving the view does not fake a jump (docs/readings.md#effective-speed-eq-35).
     """
 
     def __init__(self) -> None:

@@ -5,7 +5,7 @@ random search.  :func:`plan` does the same with one of six backends behind one i
 minimise the same ``J`` (:mod:`arhc.costs`) and report it at the returned plan.
 
 ``W_safe = 1e10`` as a hinge penalty breaks gradient solvers
-(docs/design.md#safety-barrier-eqs-10-11-38-39), so for the SQP backends the barrier region is
+(docs/readings.md#safety-barrier-eqs-10-11-38-39), so for the SQP backends the barrier region is
 posed as inequality constraints ``d^T A d >= r_barrier^2`` at every stage that can reach an
 obstacle (the exact-penalty equivalent: a feasible plan has ``J_safe = 0``) with analytic
 Jacobians, and the objective handed to the optimiser is ``J_u + J_nav + J_info``.
@@ -13,7 +13,7 @@ Jacobians, and the objective handed to the optimiser is ``J_u + J_nav + J_info``
 * ``"sqp"`` (default) -- SLSQP's method compiled with the cost kernel (:mod:`arhc.sqp`), the
   counterpart of ``fmincon``: one compiled call per solve.  Not SLSQP's iterates to the bit (its
   subproblem is solved by another method), but its optimum: the same iterations and evaluations
-  to a few percent on the planner's problems (tests/test_sqp.py, docs/design.md#planner-initial-guess-and-solver).
+  to a few percent on the planner's problems (tests/test_sqp.py, docs/readings.md#planner-initial-guess-and-solver).
 * ``"sqp-fd"`` -- the same with gradients and Jacobians by forward differences (what fmincon does
   by default, ``N`` more evaluations per accepted point): the counterpart of the paper's compute
   effort, whose cost grows with the number of stages.
@@ -78,11 +78,11 @@ BACKENDS = ("sqp", "sqp-fd", "slsqp", "slsqp-scipy", "slsqp-fd", "scp")
 SLSQP_DRIVERS = {"slsqp": "core", "slsqp-scipy": "scipy", "slsqp-fd": "scipy-fd"}
 
 #: SLSQP ftol on the objective normalised to unit mean curvature (``_curvature_scale``).  The default
-#: (1e-6) stops early (docs/design.md#planner-initial-guess-and-solver: ~0.98x the start cost); this one converges to the reference.
+#: (1e-6) stops early (docs/readings.md#planner-initial-guess-and-solver: ~0.98x the start cost); this one converges to the reference.
 SLSQP_FTOL = 1e-9
 #: Iterations per SLSQP start: the intercept's 22-stage re-plans need up to ~120 (a budget of 100
 #: left 13 % of them unconverged); navigation solves stay far below (7.6 on average), while 0.7 %
-#: of exploration solves reach the limit (docs/design.md#where-the-wall-time-of-a-full-run-goes).
+#: of exploration solves reach the limit (CHANGELOG.md).
 SLSQP_MAX_ITERATIONS = 300
 #: Constraints ask for ``d^T A d / r_barrier^2 - 1 >= BARRIER_MARGIN``: the optimisers meet
 #: constraints to ~1e-10, and a violation that small still costs ``W_safe * 1e-10 * r^2 ~ 10``.

@@ -125,7 +125,7 @@ def judge_cells(cells: pd.DataFrame, tolerances: Mapping[str, Tolerance]) -> pd.
 
 
 CELL_JUDGEMENT = ["cell", "section", "value", "ci_low", "ci_high", "n", "paper", "principle", "within"]
-#: Table 2's Long / Short compute ratios, in CPU seconds and in each work count (docs/design.md#compute-counted).
+#: Table 2's Long / Short compute ratios, in CPU seconds and in each work count (docs/readings.md#compute-counted).
 COMPUTE_CELLS = tuple(f"table2.Long.{prefix}_{leg}_ratio" for prefix in COMPUTE_MEASURES for leg in ("there", "back"))
 
 
@@ -257,7 +257,7 @@ def markdown(
                 "Table 2's ratio of mean compute per leg, Long over Short, with its 95 % paired bootstrap CI: in planner "
                 "CPU seconds (`comp`), cost-function evaluations (`evals`) and stage-evaluations (`stage_evals`, "
                 "evaluations x stages: the work of the paper's interpreted cost loop, the measure that corresponds to "
-                "its Matlab seconds, docs/design.md#compute-counted).  `full` is the main grid (analytic gradients); "
+                "its Matlab seconds, docs/readings.md#compute-counted).  `full` is the main grid (analytic gradients); "
                 "a reading's entry is *reading (default on the same seeds)*.", ""]
         present = [n for n in names if n in set(compute["paired_with"])]
         header = ["measure, leg", "paper", "full", *present]

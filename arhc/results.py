@@ -41,7 +41,7 @@ class LegResult:
     information cost; ``comp_s`` the planner CPU seconds, ``evaluations`` its cost-function
     evaluations (``optimiser_evaluations`` of them by the optimiser, the rest by the random
     search) and ``stage_evaluations`` those times the plan's stages (the compute effort
-    counted, independent of the machine: docs/design.md#compute-counted), ``replans`` and
+    counted, independent of the machine: docs/readings.md#compute-counted), ``replans`` and
     ``fallbacks`` (re-plans that kept the random-search start) count planner calls;
     ``min_clearance_m`` is the closest true distance to a trunk surface (to the target in the
     intercept, to the target's centre in the standoff).  The last two fields only exist where

@@ -1,4 +1,4 @@
-"""Bearings-only UKF SLAM driven by the IMU (paper Sec. II, eqs. 1 and 4; docs/design.md#slam-estimator).
+"""Bearings-only UKF SLAM driven by the IMU (paper Sec. II, eqs. 1 and 4; docs/readings.md#slam-estimator).
 
 State (eq. 1): ``x = [x_v, x_o]`` with the 2D vehicle state
 
@@ -21,7 +21,7 @@ With ``r`` and ``a`` constant over the step it is integrated exactly: the inerti
 The filter uses the IMU's true noise figures, plus a documented heading stabilising noise
 (item 4 below).
 
-Scalable unscented filter (docs/design.md#performance-targets: <= 3 ms CPU per simulated second with 100 landmarks):
+Scalable unscented filter (docs/performance.md#performance-targets: <= 3 ms CPU per simulated second with 100 landmarks):
 
 * **predict** — sigma points over the vehicle block and the IMU white noise only (landmarks are
   static); the vehicle-landmark cross-covariance goes through the statistical linearisation

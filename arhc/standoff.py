@@ -5,7 +5,7 @@ As in the paper, no estimator runs: the Fisher information of the *true* target 
 and ``Q = 0``, and bearings of aircraft that see the target add ``H^T H / sigma^2`` (eq. 24).
 Each aircraft plans its own turn rates (eq. 41); the second plans given the first one's plan
 and its information contribution (eq. 42, cascade).  The standoff distance is the safety term
-(an inequality constraint, the exact-penalty form of the 1e10 barrier; docs/design.md#safety-barrier-eqs-10-11-38-39), the
+(an inequality constraint, the exact-penalty form of the 1e10 barrier; docs/readings.md#safety-barrier-eqs-10-11-38-39), the
 information cost is the only other term (Table 5 weights), and the field of view is ignored in
 planning but not in the simulated measurements (Sec. V.D).
 

@@ -3,7 +3,7 @@
 Every run is keyed by ``(family, seed)``: the forest, the sensor noise and the planner's random
 search each draw from their own child of one ``numpy.random.SeedSequence``.  All horizon
 settings of a seed therefore fly the same forest with the same noise streams (paired
-comparison, docs/design.md#forests-and-paired-seeds).
+comparison, docs/readings.md#forests-and-paired-seeds).
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""CPU seconds of one navigation run (there and back) per horizon setting (docs/design.md#performance-targets: <= 2 s for Long).
+"""CPU seconds of one navigation run (there and back) per horizon setting (docs/performance.md#performance-targets: <= 2 s for Long).
 
 Usage: OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/bench_navigation.py [n_seeds]
 Reports process CPU time of the whole closed loop (truth, IMU, SLAM, planner) and, separately,

@@ -1,4 +1,4 @@
-"""Re-plan time and quality of the planner backends (docs/design.md#performance-targets targets).
+"""Re-plan time and quality of the planner backends (docs/performance.md#performance-targets targets).
 
 Seeded planning instances: the vehicle at the origin with a random heading, a goal 150-300 m
 away within +-60 deg of it, and 50 trees (fixed radius r_safe = 4 m, 8 m apart, none within

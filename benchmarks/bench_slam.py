@@ -1,4 +1,4 @@
-"""CPU cost of the bearings-only UKF SLAM per simulated second (docs/design.md#performance-targets target: <= 3 ms).
+"""CPU cost of the bearings-only UKF SLAM per simulated second (docs/performance.md#performance-targets target: <= 3 ms).
 
 Two flights of 60 s through the 100-tree forest of seed 0 at 10 m/s with the turning control
 ``u2(t) = 0.3 cos(0.2 t)``, IMU at 20 Hz and camera at 2 Hz:

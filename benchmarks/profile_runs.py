@@ -1,4 +1,4 @@
-"""cProfile of whole runs, with a breakdown of where the CPU goes (docs/design.md#cost-structure).
+"""cProfile of whole runs, with a breakdown of where the CPU goes (docs/performance.md#cost-structure).
 
     OPENBLAS_NUM_THREADS=1 python benchmarks/profile_runs.py                       # the two default runs
     python benchmarks/profile_runs.py --run exploration Adapt1 1 --run nav-fixed Long 0 --top 15

@@ -12,7 +12,7 @@ run_label: "Full reproduction (100 seeds per setting)"
 output_dir: "."
 
 # Seeds of every (scenario, setting).  The paper averages 100 runs (Sec. V.A, V.B).  Seed s flies
-# the same forest and the same noise streams in every setting (paired comparison, docs/design.md#forests-and-paired-seeds).
+# the same forest and the same noise streams in every setting (paired comparison, docs/readings.md#forests-and-paired-seeds).
 seeds:
   first: 0
   count: 100
@@ -20,7 +20,7 @@ seeds:
 # Seeds per simulation job, by kind of job: 1, 10 or 100.  A job simulates one block of
 # consecutive seed numbers (0-99, or 0-9, 10-19, ...) and writes one file per seed, so the seeds
 # of its kind must be whole blocks.  A job costs ~1 s of Python start-up and ~0.2 s of Snakemake's
-# CPU (docs/design.md#jobs): the main grid runs each (scenario, setting) in one job of 100 seeds
+# CPU (docs/design.md#seed-blocks-code-inputs-and-threads): the main grid runs each (scenario, setting) in one job of 100 seeds
 # (29 jobs of 4-90 s, 2 cores busy to the end); the readings, with 10-20 seeds, in blocks of 10,
 # every setting of a scenario in one job (29 jobs instead of 132: one start-up per block);
 # traces in blocks of 10 (a block re-runs its unlisted seeds too: 14 short runs here).
@@ -176,13 +176,13 @@ regression_bands: config/regression_bands.yaml   # made from the committed full 
 # Choices of this reproduction where the paper is silent or ambiguous (listed in report/index.md
 # beside the effective parameters of every scenario, which carry the remaining assumed values).
 assumptions:
-  - "Eq. 34 is read as T_plan = max(w1 r_sense/u_hat, w2 r_sense/u_eff) with a new landmark forcing w1 r_sense/u_hat: the printed form makes Adapt0-Adapt3 identical to Long (docs/design.md#adaptive-horizon-eq-34-table-2)."
-  - "u_eff (eq. 35) uses the backward difference of mean sqrt(trace P_rel,i) over the landmarks in view at two consecutive vision epochs, clamped to u_eff >= u_hat (docs/design.md#effective-speed-eq-35)."
+  - "Eq. 34 is read as T_plan = max(w1 r_sense/u_hat, w2 r_sense/u_eff) with a new landmark forcing w1 r_sense/u_hat: the printed form makes Adapt0-Adapt3 identical to Long (docs/readings.md#adaptive-horizon-eq-34-table-2)."
+  - "u_eff (eq. 35) uses the backward difference of mean sqrt(trace P_rel,i) over the landmarks in view at two consecutive vision epochs, clamped to u_eff >= u_hat (docs/readings.md#effective-speed-eq-35)."
   - "sinc(0) = 1 (eq. 3 prints 0)."
   - "Speed is fixed at 10 m/s; the decision variables are turn rates |u2| <= 1 rad/s."
-  - "Final trajectory cost (Tables 2, 4) = sum over the 20 Hz steps of the true path of W_u0 u2^2 + W_nav0 ||p - p_goal||^2 with the unscaled weights; compute = planner CPU seconds (random search + SQP) per leg, and counted: cost-function evaluations and stage-evaluations (evaluations x stages, the measure of the paper's interpreted cost loop; docs/design.md#compute-counted)."
+  - "Final trajectory cost (Tables 2, 4) = sum over the 20 Hz steps of the true path of W_u0 u2^2 + W_nav0 ||p - p_goal||^2 with the unscaled weights; compute = planner CPU seconds (random search + SQP) per leg, and counted: cost-function evaluations and stage-evaluations (evaluations x stages, the measure of the paper's interpreted cost loop; docs/readings.md#compute-counted)."
   - "A leg ends when the estimated position is within 4 m of its goal or at the leg time limit (then recorded as not reached); the return leg starts where the outbound leg ended."
-  - "Obstacles enter the optimiser as inequality constraints (the exact-penalty equivalent of W_safe = 1e10); the reported cost is the paper's J (docs/design.md#safety-barrier-eqs-10-11-38-39)."
+  - "Obstacles enter the optimiser as inequality constraints (the exact-penalty equivalent of W_safe = 1e10); the reported cost is the paper's J (docs/readings.md#safety-barrier-eqs-10-11-38-39)."
   - "Forest (trunk radius and spacing swept as readings): 100 (exploration 50) trees uniform over [0, 300] x [-100, 100] m, 8 m apart, none within 10 m of start or goal, trunk radius 0.5 m (collision) and r_safe 4 m (safety)."
   - "All settings of one seed share the forest and the noise streams; navigation variants share forests seed by seed, so cross-scenario comparisons (Table 4) are paired too."
   - "Compute is compared as ratios between settings, never in seconds (the paper's are Matlab on 2007 hardware)."

@@ -127,7 +127,7 @@ table2:
         which suggests its horizon stayed near the shortest; ours averages about twice Short's
         horizon outbound (summary table), so each re-plan evaluates about twice the stages.  The
         horizon follows the information velocity of eq. 35, whose estimate the paper does not
-        specify (docs/design.md#effective-speed-eq-35).
+        specify (docs/readings.md#effective-speed-eq-35).
   stage_evals_back_ratio:
     <<: *work_ratio
     cells: {Long: 2.0, Adapt0: 2.0, Adapt1: 2.0, Adapt2: 2.0, Adapt3: 2.0}

@@ -1,4 +1,4 @@
-"""Adaptive horizon (eqs. 34-35) with the Table 2 presets, docs/design.md#adaptive-horizon-eq-34-table-2 reading."""
+"""Adaptive horizon (eqs. 34-35) with the Table 2 presets, docs/readings.md#adaptive-horizon-eq-34-table-2 reading."""
 
 import numpy as np
 import pytest

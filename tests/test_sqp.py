@@ -112,7 +112,7 @@ def test_evaluations_are_the_calls_of_the_objective(differences: bool, benchmark
 
 
 def test_sqp_backends_reach_the_slsqp_optimum_on_the_benchmark_instances(benchmark_instances) -> None:
-    """The planner's acceptance (docs/design.md#planner-initial-guess-and-solver): within 1 % of
+    """The planner's acceptance (docs/readings.md#planner-initial-guess-and-solver): within 1 % of
     scipy's SLSQP on at least 98 % of the instances, from the same starts."""
     gaps = []
     for problem in [*benchmark_instances(12, 10, seed=3), *benchmark_instances(6, 3, seed=5)]:

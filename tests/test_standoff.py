@@ -139,7 +139,7 @@ def test_plans_reach_scipys_slsqp_optimum(monkeypatch, weight_scale: float):
     """The compiled SQP (finite differences) against scipy's SLSQP (finite differences, the
     standoff's optimiser before) from the same starts, on every plan problem of a 30 s mission.
     At the mission's weights (objective ~1e-7) neither moves far from its start; with the weight
-    scaled by 1e8 both optimise (docs/design.md#cooperative-standoff)."""
+    scaled by 1e8 both optimise (docs/readings.md#cooperative-standoff)."""
     from scipy.optimize import minimize
 
     from arhc import standoff
