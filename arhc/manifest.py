@@ -109,7 +109,9 @@ TABLES: Mapping[str, Table] = _by_id(
 
 # Figures 6-8 differ only by their scenario.
 _COST_COMPUTE_CAPTION = (
-    "Final trajectory cost (dimensionless) versus total planner compute per leg (CPU s) per horizon "
+    "Final trajectory cost (dimensionless) versus the planner's work per leg, counted in "
+    "stage-evaluations (cost-function evaluations times the plan's stages; a count, the same on "
+    "every machine, where CPU seconds are not; the tables give the CPU seconds), per horizon "
     "setting, outbound (left) and return (right) legs: filled marker = mean over seeds, error bars = "
     "95 % bootstrap confidence interval of the mean on both axes, open marker of the same colour and "
     "shape = median over seeds."

@@ -35,7 +35,7 @@ def test_snapshot_times_and_last_index() -> None:
 def test_cost_compute_bars_are_the_confidence_intervals_of_the_mean(tmp_path) -> None:
     rng = np.random.default_rng(0)
     rows = [
-        {"scenario": "nav-fixed", "setting": s, "seed": seed, "leg": leg, "cost": rng.normal(5e4, 500), "comp_s": rng.uniform(1, 2)}
+        {"scenario": "nav-fixed", "setting": s, "seed": seed, "leg": leg, "cost": rng.normal(5e4, 500), "stage_evaluations": rng.uniform(1e5, 2e5)}
         for s in ("Short", "Long") for leg in ("there", "back") for seed in range(10)
     ]
     frame = pd.DataFrame(rows)
@@ -46,12 +46,13 @@ def test_cost_compute_bars_are_the_confidence_intervals_of_the_mean(tmp_path) ->
     short = frame[(frame.setting == "Short") & (frame.leg == "there")]
     container = outbound.containers[0]  # first setting drawn: Short
     (x_bar, y_bar) = [c.get_segments()[0] for c in container.lines[2]]
-    assert x_bar[:, 0] == pytest.approx(cost_compute.BOOTSTRAP.mean(short.comp_s)[1:])
+    assert x_bar[:, 0] == pytest.approx(cost_compute.BOOTSTRAP.mean(short.stage_evaluations)[1:])
     assert y_bar[:, 1] == pytest.approx(cost_compute.BOOTSTRAP.mean(short.cost)[1:])
     assert container.lines[0].get_color() == common.SETTING_COLORS["Short"]
     medians = [line for line in outbound.lines if line.get_markerfacecolor() == "none"]
     assert [line.get_color() for line in medians] == [common.SETTING_COLORS["Short"], common.SETTING_COLORS["Long"]]
-    assert medians[0].get_xdata()[0] == pytest.approx(short.comp_s.median())
+    assert medians[0].get_xdata()[0] == pytest.approx(short.stage_evaluations.median())
+    assert outbound.get_xlabel() == "planner work per leg [stage-evaluations]"  # a count, never CPU seconds
     assert medians[0].get_marker() == container.lines[0].get_marker() != medians[1].get_marker()
     legend = [text.get_text() for text in fig.legends[0].get_texts()]
     assert legend == ["Short (n = 10)", "Long (n = 10)", "mean, 95 % CI of the mean", "median"]
@@ -93,7 +94,7 @@ def test_write_figure4_outputs(tmp_path) -> None:
 def test_cost_compute_draws_a_reading_as_a_second_row(tmp_path) -> None:
     rng = np.random.default_rng(1)
     rows = [
-        {"scenario": "nav-info", "setting": s, "seed": seed, "leg": leg, "cost": rng.normal(6e4, 900), "comp_s": rng.uniform(1, 2)}
+        {"scenario": "nav-info", "setting": s, "seed": seed, "leg": leg, "cost": rng.normal(6e4, 900), "stage_evaluations": rng.uniform(1e5, 2e5)}
         for s in ("Short", "Adapt1") for leg in ("there", "back") for seed in range(6)
     ]
     default, reading = pd.DataFrame(rows), pd.DataFrame(rows).assign(cost=lambda f: f["cost"] * 2)

@@ -1,4 +1,9 @@
-"""Figures 6-8: final trajectory cost vs total compute of one navigation scenario (Sec. V.A).
+"""Figures 6-8: final trajectory cost vs total planner work of one navigation scenario (Sec. V.A).
+
+The x axis is the planner's work counted in stage-evaluations (cost-function evaluations times
+the plan's stages, docs/design.md#compute-counted), the measure that stands for the paper's
+Matlab seconds: a count, so the figure is the same on every machine and every run.  CPU seconds
+are timing (they move with the machine and its load) and stay in the tables.
 
 One panel per leg (outbound, return), one colour and marker shape per horizon setting: a filled
 marker at the mean over seeds with the 95 % bootstrap confidence interval of the mean on both
@@ -22,6 +27,9 @@ LEG_TITLES = {"there": "outbound", "back": "return"}
 SETTING_MARKERS = {"Short": "o", "Long": "s", "Adapt0": "^", "Adapt1": "v", "Adapt2": "D", "Adapt3": "P"}
 #: Seeded: the same legs give the same intervals to the digit.
 BOOTSTRAP = Bootstrap(resamples=2000)
+#: The leg column on the x axis: work counted, never CPU seconds (which move from run to run).
+WORK = "stage_evaluations"
+WORK_LABEL = "planner work per leg [stage-evaluations]"
 POINT = {"linestyle": "none", "markersize": 7}
 
 
@@ -38,11 +46,11 @@ def mean_and_error(values: pd.Series) -> tuple[float, list[list[float]]]:
 
 def draw_setting(ax: plt.Axes, setting: str, group: pd.DataFrame) -> None:
     """Mean with its confidence intervals (filled) and median (open) of one setting's legs."""
-    comp, comp_err = mean_and_error(group["comp_s"])
+    comp, comp_err = mean_and_error(group[WORK])
     cost, cost_err = mean_and_error(group["cost"])
     marker = POINT | style(setting)
     ax.errorbar(comp, cost, xerr=comp_err, yerr=cost_err, capsize=3, linewidth=1.2, zorder=3, **marker)
-    median = group["comp_s"].median(), group["cost"].median()
+    median = group[WORK].median(), group["cost"].median()
     ax.plot(*median, markerfacecolor="none", markeredgewidth=1.3, zorder=4, **marker)
 
 
@@ -57,7 +65,7 @@ def legend_handles(frame: pd.DataFrame) -> list[Line2D]:
 
 
 def render(legs: str | Path, title: str, reading_legs: str | Path | list | None = None, reading: str | None = None) -> Figure:
-    """Cost vs compute per setting and leg of one scenario, and optionally under a reading.
+    """Cost vs planner work (stage-evaluations) per setting and leg of one scenario, optionally under a reading.
 
     Parameters
     ----------
@@ -95,7 +103,7 @@ def render(legs: str | Path, title: str, reading_legs: str | Path | list | None 
             for setting, group in data[data["leg"] == leg].groupby("setting", sort=False):
                 draw_setting(ax, setting, group)
             ax.set_title(f"{LEG_TITLES[leg]}, {label}" if len(rows) > 1 else LEG_TITLES[leg])
-            ax.set_xlabel("total planner compute per leg [CPU s]")
+            ax.set_xlabel(WORK_LABEL)
             ax.set_ylabel("final trajectory cost (dimensionless)")
             ax.grid(alpha=0.3)
     handles = legend_handles(frame)
