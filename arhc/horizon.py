@@ -8,12 +8,14 @@ weights are swapped onto the terms the text describes::
     T_plan = w1 * r_sense / u_hat              when a new landmark has just been seen
 
 ``w1 r/u_hat`` is then the minimum ("short") horizon and ``w2 r/u_eff`` shrinks from the long
-horizon as the information velocity grows.  The control horizon is ``T_c = f * T_plan`` with
-``f = 0.2`` (Sec. V).
+horizon as the information velocity grows.  Eq. 34 exactly as printed is kept as a reading
+(``printed=True``), to show why it is rejected.  The control horizon is ``T_c = f * T_plan`` with
+``f = 0.2`` (Sec. V), counted in simulation steps or in whole planner stages (``control_steps``).
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -28,6 +30,11 @@ class HorizonSetting:
     w1: float
     w2: float
     w3: float
+
+    @property
+    def fixed(self) -> bool:
+        """The horizon is the same whatever the trigger and the uncertainty (Short, Long: ``w1 = w2``, ``w3 = 0``)."""
+        return self.w1 == self.w2 and self.w3 == 0
 
     def __post_init__(self) -> None:
         if self.w1 <= 0 or self.w2 <= 0:
@@ -68,9 +75,18 @@ def effective_speed(speed_hat: float, uncertainty_rate: float, w3: float, magnit
 
 
 def planning_horizon(
-    setting: HorizonSetting, r_sense: float, speed_hat: float, speed_eff: float, new_landmark: bool
+    setting: HorizonSetting, r_sense: float, speed_hat: float, speed_eff: float, new_landmark: bool,
+    printed: bool = False,
 ) -> float:
-    """Planning horizon ``T_plan`` [s] (eq. 34 as read in the module docstring)."""
+    """Planning horizon ``T_plan`` [s] (eq. 34 as read in the module docstring).
+
+    With ``printed`` eq. 34 exactly as printed, ``max(w1 r/u_eff, w2 r/u_hat)``, and after a new
+    landmark "a re-plan of minimum time horizon", which the text defines as ``w2 r/u_hat`` ("w2
+    defines the minimum planning horizon"): with Table 2's weights every adaptive setting is Long.
+    """
+    if printed:
+        shortest = setting.w2 * r_sense / speed_hat
+        return shortest if new_landmark else max(setting.w1 * r_sense / speed_eff, shortest)
     shortest = setting.w1 * r_sense / speed_hat
     if new_landmark:
         return shortest
@@ -82,11 +98,30 @@ def n_stages(horizon_s: float, ts: float) -> int:
     return max(1, int(round(horizon_s / ts)))
 
 
-def control_steps(horizon_s: float, dt: float, fraction: float = 0.2) -> int:
-    """Simulation steps of the control horizon ``T_c = fraction * T_plan`` (at least one)."""
+#: How the control horizon ``T_c = f T_plan`` is counted: in simulation steps (a re-plan may fall
+#: between the planner's samples), or in whole planner stages of ``ts``, rounded to the nearest or
+#: up (re-plans only at the planner's samples, "the sample time used by the ARHC planner is the
+#: vision rate of 2 Hz", Sec. V); at least one step or stage either way.
+CONTROL_ROUNDING = ("step", "stage-nearest", "stage-up")
+
+
+def control_steps(horizon_s: float, dt: float, fraction: float = 0.2, rounding: str = "step", ts: float | None = None) -> int:
+    """Simulation steps of the control horizon ``T_c = fraction * T_plan`` (at least one).
+
+    ``rounding`` (``CONTROL_ROUNDING``): ``"step"`` rounds ``T_c`` to the nearest step of ``dt``;
+    ``"stage-nearest"`` and ``"stage-up"`` round it to the nearest or the next whole number of
+    planner stages of ``ts`` (at least one) and return that many stages in steps.
+    """
     if not 0 < fraction <= 1:
         raise ValueError(f"control-horizon fraction must be in (0, 1], got {fraction}")
-    return max(1, int(round(fraction * horizon_s / dt)))
+    control_s = fraction * horizon_s
+    if rounding == "step":
+        return max(1, int(round(control_s / dt)))
+    if rounding not in CONTROL_ROUNDING or ts is None:
+        raise ValueError(f"control-horizon rounding must be one of {CONTROL_ROUNDING} (stages need ts), got {rounding!r}")
+    samples = control_s / ts
+    whole = math.ceil(samples - 1e-9) if rounding == "stage-up" else math.floor(samples + 0.5)
+    return max(1, whole) * int(round(ts / dt))
 
 
 def shift_plan(turn_rates: ArrayLike, elapsed_s: float, ts: float, stages: int) -> np.ndarray:

@@ -15,17 +15,43 @@ from typing import Any, Callable
 import numpy as np
 from threadpoolctl import threadpool_limits
 
-from . import __version__, horizon, parameters
+from . import __version__, horizon, parameters, receding
 from .costs import Weights
 from .parameters import ANY_REAL, NON_NEGATIVE, POINT, POSITIVE, Choice, Count, Interval, Param, Spec
 from .planner import BACKENDS, warm_up
 from .sensors import Camera
+from .receding import ScheduleOptions
 from .simulation import ClosedLoop, Leg, LoopConfig, GroundTruth
 from . import standoff as standoff_mission
 from .standoff import STANDOFF_HORIZON, STANDOFF_PARAMS, StandoffParams, run_standoff
 from .world import make_forest, seed_streams
 
 NAV_SETTINGS = tuple(horizon.TABLE2)
+
+#: The re-plan schedule of the SLAM missions, where Sec. IV-V leave it open (readings swept in
+#: config `readings`, docs/readings.md#re-plan-schedule): parameter -> ScheduleOptions field.
+_SCHEDULE_FIELDS = {
+    "control_horizon_rounding": "control_rounding",
+    "trigger_clock": "trigger_clock",
+    "fixed_horizon_triggers": "fixed_triggers",
+    "replan_trigger": "trigger",
+    "uncertainty_rate_landmarks": "rate_landmarks",
+    "eq34_form": "eq34",
+}
+_SCHEDULE: dict[str, Param] = {
+    # T_c counted in 20 Hz steps, or in whole 0.5 s planner stages (nearest / up, at least one)
+    "control_horizon_rounding": Param("step", Choice(horizon.CONTROL_ROUNDING)),
+    # a trigger re-plan starts a new control horizon, or keeps the running one
+    "trigger_clock": Param("restart", Choice(receding.TRIGGER_CLOCK)),
+    # Short and Long re-plan on a trigger too, or only at the end of their control horizon
+    "fixed_horizon_triggers": Param("replan", Choice(receding.FIXED_TRIGGERS)),
+    # a never-seen landmark triggers (Sec. IV), or any landmark entering the view
+    "replan_trigger": Param("new-landmark", Choice(receding.TRIGGERS)),
+    # eq. 35's uncertainty rate averaged over the landmarks in view, or over every mapped one
+    "uncertainty_rate_landmarks": Param("in-view", Choice(receding.RATE_LANDMARKS)),
+    # eq. 34 as read (docs/readings.md#adaptive-horizon-eq-34-table-2), or exactly as printed
+    "eq34_form": Param("as-read", Choice(receding.EQ34_FORMS)),
+}
 
 #: Shared parameters of the forest missions.  Values marked "assumed" are not in the paper.
 _FOREST: dict[str, Param] = {
@@ -49,6 +75,7 @@ _FOREST: dict[str, Param] = {
     "first_sight_prior": Param("detection-geometry", Choice(("detection-geometry", "gaussian"))),
     "first_sight_range_m": Param(42.5, POSITIVE),  # gaussian only
     "first_sight_sigma_m": Param(5.0, POSITIVE),  # gaussian only
+    **_SCHEDULE,
 }
 _SAFETY = Param("fixed", Choice(("fixed", "mahalanobis")))
 
@@ -86,6 +113,7 @@ PARAMS: dict[str, Spec] = {
         "duration_s": Param(13.0, POSITIVE),
         "goal_radius_m": Param(4.0, POSITIVE),  # assumed: terminal set around the target estimate, as the navigation goal region
         "backend": _FOREST["backend"],
+        **_SCHEDULE,
     },
     "standoff": STANDOFF_PARAMS,
 }
@@ -136,6 +164,8 @@ def _loop(p: dict[str, Any], setting: horizon.HorizonSetting, legs: tuple[Leg, .
     w = p["weights"]
     if p.get("first_sight_prior") == "gaussian":
         kw.update(range_prior=(p["first_sight_range_m"], p["first_sight_sigma_m"]), detection_geometry=False)
+    if "control_horizon_rounding" in p:
+        kw.update(schedule=ScheduleOptions(**{field: p[key] for key, field in _SCHEDULE_FIELDS.items()}))
     if "random_candidates" in p:
         kw.update(n_candidates=p["random_candidates"], structured_search=p["initial_search"] == "structured")
     return LoopConfig(

@@ -21,7 +21,7 @@ from .costs import PlanningProblem, Weights, mahalanobis_shapes
 from .dynamics import arc_step
 from .information import position_information_traces
 from .planner import PlanResult, plan
-from .receding import ReplanSchedule
+from .receding import ReplanSchedule, ScheduleOptions
 from .results import SLAM_TRACE_KEYS, LegResult
 from .sensors import Camera, Imu, ImuSimulator, imu_sample
 from .slam import BearingSlam, predict_in_place, vehicle_prior_covariance
@@ -76,6 +76,7 @@ class LoopConfig:
     min_bearing_range: float = 1.0
     cost_weights: tuple[float, float] = (0.5, 0.0037)  # (W_u0, W_nav0) of the final trajectory cost
     info_weight: float = 2e-5  # W_info0 of the flown information cost
+    schedule: ScheduleOptions = field(default_factory=ScheduleOptions)  # the reading of the re-plan schedule
 
 
 @dataclass
@@ -105,6 +106,7 @@ class ClosedLoop:
         if truth.prior_means is not None:
             self.slam.add_landmark_priors(np.arange(len(truth.prior_means)), truth.prior_means, truth.prior_covs)
         self.rate = horizon.UncertaintyRate()
+        self.in_view = np.empty(0, dtype=np.int64)  # landmarks measured at the last camera epoch
         self.vision_every = max(1, int(round(1.0 / (config.camera.rate_hz * config.dt))))
         self.record = record
         self.log: dict[str, list[Any]] = {k: [] for k in SLAM_TRACE_KEYS if k != "trees"}
@@ -161,16 +163,18 @@ class ClosedLoop:
     def fly_leg(self, leg_index: int) -> LegResult:
         """Fly one leg until its goal region is reached (estimate) or its time is up."""
         cfg, leg = self.cfg, self.cfg.legs[leg_index]
-        schedule = ReplanSchedule(cfg.setting, cfg.camera.max_range, cfg.ts, cfg.dt, cfg.control_fraction)
+        schedule = ReplanSchedule(cfg.setting, cfg.camera.max_range, cfg.ts, cfg.dt, cfg.control_fraction,
+                                  options=cfg.schedule)
         current: PlanResult | None = None
-        new_landmark = False
+        new_landmark = False  # a trigger event at the last camera epoch (Sec. IV (a))
         info_cost = 0.0
         start_t = self.t
         tally = np.array([0.0, np.inf, 0.0, 0.0, 0.0, 0.0])  # see _fly_steps
         steps, n_steps = 0, int(round(leg.time_limit_s / cfg.dt))
         while steps < n_steps:
-            if current is None or schedule.due(new_landmark):
-                current = self._replan(leg, schedule, new_landmark, current)
+            triggered = schedule.reacts(new_landmark)
+            if current is None or schedule.due(triggered):
+                current = self._replan(leg, schedule, triggered, current)
                 new_landmark = False
             # up to the next event: the camera epoch, the end of the control horizon, the leg's end
             block = min(n_steps - steps, schedule.steps_left, self.vision_every - self.step_index % self.vision_every)
@@ -252,18 +256,25 @@ class ClosedLoop:
         return flown, status
 
     def _vision(self) -> NDArray[np.int64]:
-        """Camera epoch: measure, fuse, update the information-velocity estimate; return new ids."""
+        """Camera epoch: measure, fuse, update the information-velocity estimate; return the ids
+        that trigger a re-plan: the new ones, or (``replan_trigger`` "enters-view") every one not
+        in view at the previous epoch."""
         cfg = self.cfg
         ids, bearings = cfg.camera.measure(self.true_pose, self.truth.landmarks, self.rng_sensors)
         near = np.linalg.norm(self.truth.landmarks[ids] - self.true_pose[:2], axis=1) >= cfg.min_bearing_range
         ids, bearings = ids[near], bearings[near]
         # every epoch, also an empty one: the first-sight range prior uses the previous epoch's pose
         new_ids = self.slam.update(ids, bearings)
-        seen = np.setdiff1d(ids, new_ids) if len(new_ids) else ids  # ids: ascending and distinct already
+        options = cfg.schedule
+        # the uncertainty rate of eq. 35 over the landmarks in view (or every mapped one) but the new
+        averaged = ids if options.rate_landmarks == "in-view" else self.slam.landmark_ids
+        seen = np.setdiff1d(averaged, new_ids) if len(new_ids) else averaged  # ids: ascending and distinct already
         self.rate.update(self.t, seen, self.slam.p_rel(seen) if len(seen) else np.empty((0, 2, 2)))
+        triggers = new_ids if options.trigger == "new-landmark" else np.setdiff1d(ids, self.in_view)
+        self.in_view = ids
         if self.record:
             self._snapshot()
-        return new_ids
+        return triggers
 
     def information_cost(self) -> float:
         """Instantaneous information cost ``W_info0/N sum_j 1/trace(P_rel,j^-1)`` (eq. 9 at one stage)."""
