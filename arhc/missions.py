@@ -40,7 +40,7 @@ _SCHEDULE_FIELDS = {
 }
 _SCHEDULE: dict[str, Param] = {
     # T_c counted in 20 Hz steps, or in whole 0.5 s planner stages (nearest / up, at least one)
-    "control_horizon_rounding": Param("step", Choice(horizon.CONTROL_ROUNDING)),
+    "control_horizon_rounding": Param("stage-nearest", Choice(horizon.CONTROL_ROUNDING)),
     # a trigger re-plan starts a new control horizon, or keeps the running one
     "trigger_clock": Param("restart", Choice(receding.TRIGGER_CLOCK)),
     # Short and Long re-plan on a trigger too, or only at the end of their control horizon

@@ -39,10 +39,10 @@ class ScheduleOptions:
     """The reading of the re-plan schedule (docs/readings.md#re-plan-schedule); see the tuples above.
 
     ``control_rounding`` is one of ``horizon.CONTROL_ROUNDING``.  The defaults are the schedule
-    the main grid flies.
+    the SLAM missions fly by default (``arhc.missions``): re-plans only at the planner's samples.
     """
 
-    control_rounding: str = "step"
+    control_rounding: str = "stage-nearest"
     trigger_clock: str = "restart"
     fixed_triggers: str = "replan"
     trigger: str = "new-landmark"
@@ -131,8 +131,15 @@ class ReplanSchedule:
         """
         length = stages * self.ts
         if not (triggered and self.options.trigger_clock == "keep" and self.steps_left > 0):
-            self.steps_left = horizon.control_steps(length if self.control_from_plan else self.t_plan, self.dt,
-                                                    self.control_fraction, self.options.control_rounding, self.ts)
+            steps = horizon.control_steps(length if self.control_from_plan else self.t_plan, self.dt,
+                                          self.control_fraction, self.options.control_rounding, self.ts)
+            if self.options.control_rounding != "step":
+                # a plan made between two samples (a leg that began where the last one ended) ends
+                # its control horizon on a sample, so that every later re-plan falls on one
+                per_stage = int(round(self.ts / self.dt))
+                phase = int(round(t / self.dt)) % per_stage
+                steps = steps - phase if steps > phase else steps - phase + per_stage
+            self.steps_left = steps
         self.plan_age = 0.0
         self.replans += 1
         self.fallbacks += fallbacks

@@ -33,7 +33,7 @@ from numpy.typing import NDArray
 
 from . import dynamics, horizon, sqp
 from .costs import step_pose
-from .receding import ReplanSchedule
+from .receding import ReplanSchedule, ScheduleOptions
 from .results import STANDOFF_TRACE_KEYS, LegResult
 from .parameters import FRACTION, NON_NEGATIVE, POINT, POSITIVE, Choice, Param, Real, Rule, Vector, check_value
 from .sensors import Camera
@@ -271,9 +271,11 @@ def run_standoff(params: StandoffParams, rng: np.random.Generator, record: bool 
     poses = [np.array(p.aircraft1_start, dtype=float), np.array(p.aircraft2_start, dtype=float)]
     plans: list[NDArray[np.float64] | None] = [None] * len(poses)
     rate = horizon.UncertaintyRate()
-    # T_c from the unrounded T_plan (the SLAM missions use the plan's length; docs/design.md)
+    # T_c from the unrounded T_plan, in simulation steps (the SLAM missions count the plan's
+    # length in whole planner stages; docs/readings.md#re-plan-schedule)
     schedule = ReplanSchedule(STANDOFF_HORIZON, p.camera_range, p.ts, p.dt, p.control_fraction,
-                              magnitude=p.uncertainty_rate == "magnitude", control_from_plan=False)
+                              magnitude=p.uncertainty_rate == "magnitude", control_from_plan=False,
+                              options=ScheduleOptions(control_rounding="step"))
     vision_every = int(round(1.0 / (camera.rate_hz * p.dt)))
     t = 0.0
     in_view_epochs = epochs = 0

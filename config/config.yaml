@@ -81,6 +81,46 @@ readings:
         range-gauss3:  {first_sight_prior: gaussian, first_sight_range_m: 45.5, first_sight_sigma_m: 3.0}
         range-gauss5:  {first_sight_prior: gaussian, first_sight_range_m: 42.5, first_sight_sigma_m: 5.0}
         range-gauss10: {first_sight_prior: gaussian, first_sight_range_m: 35.0, first_sight_sigma_m: 10.0}
+    # The re-plan schedule (docs/readings.md#re-plan-schedule).  The default re-plans only at the
+    # planner's 2 Hz samples: "the sample time used by the ARHC planner is the vision rate of 2 Hz"
+    # (Sec. V), so T_c = 0.2 T_plan is counted in whole 0.5 s stages, to the nearest as the plan's
+    # stages are (at least one).  Chosen from those words and from what the planner knows between
+    # camera epochs (no new bearing, only the IMU prediction), never from the numbers it prints;
+    # tc-steps, this project's earlier default, re-plans 0.3 s after a 3-stage plan, between epochs.
+    control-horizon-clock:
+      default: "T_c = 0.2 T_plan in whole 0.5 s planner stages, to the nearest (at least one): re-plans only at the planner's 2 Hz samples, which are the camera epochs"
+      why: >-
+        "The simulation itself is integrated at 20 Hz although the sample time used by the ARHC
+        planner is the vision rate of 2 Hz" (Sec. V) makes the planner a 2 Hz controller; "For all
+        cases the control horizon is fixed at 20 % of the planning horizon" gives Short (1.5 s)
+        0.3 s, less than one sample.  Counted in 20 Hz steps instead, a triggered 3-stage plan is
+        replaced 0.3 s later by a fresh plan made between camera epochs.
+      scenarios: [nav-fixed, nav-mahalanobis, nav-info]
+      seeds: {first: 0, count: 10}
+      alternatives:
+        tc-steps: {control_horizon_rounding: step}
+    replan-schedule:
+      default: "T_c to the nearest stage; a trigger re-plan starts a new control horizon; a never-seen tree coming into view triggers every setting, Short and Long too; eq. 35's rate over the trees in view at two consecutive epochs; eq. 34 as read"
+      why: >-
+        Sec. IV: "A re-plan is triggered by one of two conditions: (a) a new obstacle comes into
+        view; (b) the end of the control horizon is reached" says neither whether (a) restarts the
+        clock of (b) nor whether a tree seen before and coming back into view is "new" (the next
+        sentence: "The appearance of a previously unseen landmark triggers a re-plan of minimum time
+        horizon").  Sec. V.A.1 calls Short and Long "short and long fixed horizons", which need no
+        trigger.  Eq. 35 is "the average rate of change of the uncertainty of estimated obstacle
+        positions" while "only obstacles in view will contribute", so the average may run over the
+        mapped trees.  Eq. 34 as printed, "max(w1 r_sense/u_eff, w2 r_sense/u_hat)" with "w2 defines
+        the minimum planning horizon", makes every adaptive setting of Table 2 Long.  T_c rounded up
+        is the other whole-stage count.
+      scenarios: [nav-fixed]
+      seeds: {first: 0, count: 10}
+      alternatives:
+        tc-stage-up:         {control_horizon_rounding: stage-up}
+        trigger-keeps-clock: {trigger_clock: keep}
+        fixed-no-trigger:    {fixed_horizon_triggers: ignore}
+        trigger-enters-view: {replan_trigger: enters-view}
+        rate-over-mapped:    {uncertainty_rate_landmarks: mapped}
+        eq34-as-printed:     {eq34_form: as-printed}
     gradients:
       default: "analytic gradients and constraint Jacobians (backend sqp)"
       why: >-
@@ -177,6 +217,7 @@ regression_bands: config/regression_bands.yaml   # made from the committed full 
 # beside the effective parameters of every scenario, which carry the remaining assumed values).
 assumptions:
   - "Eq. 34 is read as T_plan = max(w1 r_sense/u_hat, w2 r_sense/u_eff) with a new landmark forcing w1 r_sense/u_hat: the printed form makes Adapt0-Adapt3 identical to Long (docs/readings.md#adaptive-horizon-eq-34-table-2)."
+  - "Re-plans only at the planner's 2 Hz samples (the camera epochs): T_c = 0.2 T_plan rounded to the nearest whole 0.5 s stage, at least one; a trigger re-plan (a never-seen tree in view, every setting) starts a new control horizon (docs/readings.md#re-plan-schedule; the alternatives are swept as readings)."
   - "u_eff (eq. 35) uses the backward difference of mean sqrt(trace P_rel,i) over the landmarks in view at two consecutive vision epochs, clamped to u_eff >= u_hat (docs/readings.md#effective-speed-eq-35)."
   - "sinc(0) = 1 (eq. 3 prints 0)."
   - "Speed is fixed at 10 m/s; the decision variables are turn rates |u2| <= 1 rad/s."

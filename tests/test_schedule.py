@@ -1,6 +1,8 @@
 """Readings of the re-plan schedule (docs/readings.md#re-plan-schedule): the re-plan times each
 produces on synthetic event sequences, worked out by hand from Sec. IV-V, and their wiring."""
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -15,9 +17,11 @@ from arhc.world import seed_streams
 R, U, TS, DT = 50.0, 10.0, 0.5, 0.05
 #: T_plan 3.5 s (7 stages, T_c 0.7 s) normally, 1.5 s (3 stages, T_c 0.3 s) after a trigger.
 A35 = HorizonSetting("A35", 0.3, 0.7, 0.0)
+#: The control horizon counted in 20 Hz steps (the reading ``tc-steps``).
+STEP = ScheduleOptions(control_rounding="step")
 
 
-def replan_times(setting, options=ScheduleOptions(), trigger_epochs=(), duration=3.0, rate=0.0):
+def replan_times(setting, options=STEP, trigger_epochs=(), duration=3.0, rate=0.0):
     """Fly ``ReplanSchedule`` as ``ClosedLoop.fly_leg`` does: 20 Hz steps, a camera epoch every
     10th step whose event (in ``trigger_epochs``) is seen at the next step's re-plan check."""
     schedule = ReplanSchedule(setting, R, TS, DT, options=options)
@@ -36,7 +40,7 @@ def replan_times(setting, options=ScheduleOptions(), trigger_epochs=(), duration
     return times, stages
 
 
-def test_default_schedule_replans_between_camera_epochs():
+def test_step_schedule_replans_between_camera_epochs():
     times, stages = replan_times(A35, trigger_epochs=(1.0,))
     assert times == pytest.approx([0.0, 0.7, 1.0, 1.3, 2.0, 2.7])
     assert stages == [7, 7, 3, 7, 7, 7]
@@ -58,7 +62,7 @@ def test_short_under_stage_rounding_replans_every_sample():
 
 
 def test_trigger_that_keeps_the_control_horizon_clock():
-    times, stages = replan_times(A35, ScheduleOptions(trigger_clock="keep"), trigger_epochs=(1.0,))
+    times, stages = replan_times(A35, replace(STEP, trigger_clock="keep"), trigger_epochs=(1.0,))
     # the trigger at 1.0 s changes the plan, not the end of the control horizon begun at 0.7 s
     assert times == pytest.approx([0.0, 0.7, 1.0, 1.4, 2.1, 2.8])
     assert stages == [7, 7, 3, 7, 7, 7]
@@ -67,16 +71,16 @@ def test_trigger_that_keeps_the_control_horizon_clock():
 def test_fixed_settings_may_ignore_triggers():
     replan = replan_times(TABLE2["Short"], trigger_epochs=(1.0,), duration=1.5)[0]
     assert replan == pytest.approx([0.0, 0.3, 0.6, 0.9, 1.0, 1.3])
-    ignore = replan_times(TABLE2["Short"], ScheduleOptions(fixed_triggers="ignore"), trigger_epochs=(1.0,), duration=1.5)[0]
+    ignore = replan_times(TABLE2["Short"], replace(STEP, fixed_triggers="ignore"), trigger_epochs=(1.0,), duration=1.5)[0]
     assert ignore == pytest.approx([0.0, 0.3, 0.6, 0.9, 1.2])
     # an adaptive setting still re-plans short on a trigger
-    adapt0 = replan_times(TABLE2["Adapt0"], ScheduleOptions(fixed_triggers="ignore"), trigger_epochs=(0.5,), duration=1.5)
+    adapt0 = replan_times(TABLE2["Adapt0"], replace(STEP, fixed_triggers="ignore"), trigger_epochs=(0.5,), duration=1.5)
     assert adapt0 == ([0.0, 0.5, 0.8], [10, 3, 10])
     assert TABLE2["Short"].fixed and TABLE2["Long"].fixed and not any(TABLE2[a].fixed for a in ("Adapt0", "Adapt1", "Adapt3"))
 
 
 def test_eq34_as_printed_makes_every_adaptive_setting_long():
-    printed = ScheduleOptions(eq34="as-printed")
+    printed = replace(STEP, eq34="as-printed")
     for name in ("Adapt0", "Adapt1", "Adapt2", "Adapt3"):
         for rate in (0.0, -1.0, -100.0):
             assert set(replan_times(TABLE2[name], printed, trigger_epochs=(0.5, 1.5), rate=rate)[1]) == {10}
@@ -85,6 +89,15 @@ def test_eq34_as_printed_makes_every_adaptive_setting_long():
     s = HorizonSetting("x", 2.0, 0.5, -1.0)
     assert planning_horizon(s, R, U, 20.0, False, printed=True) == pytest.approx(max(2.0 * R / 20.0, 0.5 * R / U))
     assert planning_horizon(s, R, U, 20.0, True, printed=True) == pytest.approx(0.5 * R / U)
+
+
+def test_plan_made_between_samples_ends_its_control_horizon_on_one():
+    schedule = ReplanSchedule(TABLE2["Long"], R, TS, DT, options=ScheduleOptions())
+    schedule.replanned(12.15, 10, False, 0.0, 0, 1, 1)  # 3 steps past the sample at 12.0 s
+    assert schedule.steps_left == 17  # 2 stages from 12.0 s: the next re-plan at 13.0 s
+    short = ReplanSchedule(TABLE2["Short"], R, TS, DT, options=ScheduleOptions())
+    short.replanned(12.45, 3, False, 0.0, 0, 1, 1)
+    assert short.steps_left == 1  # to the sample at 12.5 s, one step later
 
 
 def test_control_steps_by_stage():
@@ -97,6 +110,13 @@ def test_control_steps_by_stage():
         control_steps(5.0, DT, 0.2, "stage", TS)
     with pytest.raises(ValueError, match="trigger_clock"):
         ScheduleOptions(trigger_clock="sometimes")
+
+
+def test_default_schedule_replans_at_the_planners_samples():
+    assert ScheduleOptions() == ScheduleOptions(control_rounding="stage-nearest")
+    assert resolve_params("nav-fixed", {})["control_horizon_rounding"] == "stage-nearest"
+    times, _ = replan_times(A35, ScheduleOptions(), trigger_epochs=(1.0,))
+    assert times == pytest.approx([0.0, 0.5, 1.0, 1.5, 2.0, 2.5])
 
 
 def test_schedule_parameters_declared_and_checked():
@@ -160,9 +180,14 @@ def test_uncertainty_rate_over_mapped_landmarks():
 
 
 def test_stage_rounding_in_a_run_replans_at_samples_only():
-    def times(rounding):
-        params = {"control_horizon_rounding": rounding, "leg_time_limit_s": 12.0}
-        return np.asarray(run_scenario("nav-fixed", "Adapt1", 0, params, record=True).trace["replan_t"])
+    def times(rounding):  # both legs: the return leg begins where the outbound one reached its goal
+        params = {"control_horizon_rounding": rounding}
+        trace = run_scenario("nav-fixed", "Adapt0", 0, params, record=True).trace
+        steps, legs = np.asarray(trace["t"]), np.asarray(trace["leg"])
+        starts = [steps[legs == leg][0] - DT for leg in np.unique(legs)]  # the first plan of a leg: when it begins
+        assert starts[1] / TS % 1 > 1e-3  # the outbound leg ended between samples
+        at = np.asarray(trace["replan_t"])
+        return at[np.all(np.abs(at[:, None] - np.asarray(starts)[None, :]) > 1e-6, axis=1)]
 
     for rounding in ("stage-nearest", "stage-up"):
         at = times(rounding)
