@@ -18,13 +18,14 @@ configuration with the reason for their range, and every number comes from runs.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, replace
 from typing import Any
 
 import pandas as pd
 
-from arhc import claims
+from arhc import agreement, claims
 from arhc.aggregate import _BUILDERS, COMPUTE_MEASURES, Bootstrap, _paper_table, format_interval, format_number
 from arhc.manifest import TABLES
 from arhc.tolerance import Tolerance, cell_name
@@ -109,8 +110,11 @@ def table_cells(
 
 def judge_cells(cells: pd.DataFrame, tolerances: Mapping[str, Tolerance]) -> pd.DataFrame:
     """Each deviating cell judged by the principle it fails (the paper's mean is over 100 runs),
-    and Table 2's compute ratios Long / Short on every measure (``section`` "compute", unjudged)."""
+    Table 2's compute ratios to Short (``section`` "compute", unjudged: Long on every measure,
+    each adaptive setting in stage-evaluations) and the cells of the agreement score
+    (``section`` "scored", ``arhc.agreement``)."""
     rows = []
+    scored = set(map(tuple, agreement.scored_cells(cells)[["table", "row", "column"]].to_numpy().tolist()))
     for cell in cells.to_dict("records"):
         name = cell_name(cell["table"], cell["row"], cell["column"])
         tol = tolerances.get(name)
@@ -118,6 +122,8 @@ def judge_cells(cells: pd.DataFrame, tolerances: Mapping[str, Tolerance]) -> pd.
                  "n": cell["n"], "paper": cell["paper"]}
         if name in COMPUTE_CELLS:
             rows.append({**shown, "section": "compute", "principle": "", "within": None})
+        if (cell["table"], cell["row"], cell["column"]) in scored:
+            rows.append({**shown, "section": "scored", "principle": "", "within": None})
         if tol is not None and tol.principle is not None:
             within = tol.principle.within({**cell, "n_paper": PAPER_RUNS})
             rows.append({**shown, "section": "deviating", "principle": _principle(tol.principle), "within": within})
@@ -125,8 +131,13 @@ def judge_cells(cells: pd.DataFrame, tolerances: Mapping[str, Tolerance]) -> pd.
 
 
 CELL_JUDGEMENT = ["cell", "section", "value", "ci_low", "ci_high", "n", "paper", "principle", "within"]
-#: Table 2's Long / Short compute ratios, in CPU seconds and in each work count (docs/readings.md#compute-counted).
-COMPUTE_CELLS = tuple(f"table2.Long.{prefix}_{leg}_ratio" for prefix in COMPUTE_MEASURES for leg in ("there", "back"))
+#: Table 2's compute ratios to Short: Long in CPU seconds and in each work count, every adaptive
+#: setting in stage-evaluations, the measure of the paper's compute (docs/readings.md#compute-counted).
+RATIO_SETTINGS = ("Long", *claims.ADAPTIVE)
+COMPUTE_CELLS = (
+    *(f"table2.Long.{prefix}_{leg}_ratio" for prefix in COMPUTE_MEASURES for leg in claims.NAV_LEGS),
+    *(f"table2.{row}.stage_evals_{leg}_ratio" for row in claims.ADAPTIVE for leg in claims.NAV_LEGS),
+)
 
 
 def _principle(tol: Tolerance) -> str:
@@ -251,7 +262,9 @@ def markdown(
 
     out += ["## The paper's claims judged once more", "", judged_once_more_markdown(full_claims, verdicts, readings), ""]
 
-    compute = cells[cells["section"] == "compute"]
+    out += agreement_markdown(cells, names)
+    out += stage_ratio_markdown(cells, names)
+    compute = cells[(cells["section"] == "compute") & cells["cell"].str.startswith("table2.Long.")]
     if not compute.empty:
         out += ["## Compute, Long / Short, by measure", "",
                 "Table 2's ratio of mean compute per leg, Long over Short, with its 95 % paired bootstrap CI: in planner "
@@ -305,6 +318,81 @@ def markdown(
             out.append("| " + " | ".join(row + [", ".join(within) or "none"]) + " |")
         out.append("")
     return "\n".join(out)
+
+
+def agreement_scores(cells: pd.DataFrame, names: Iterable[str]) -> pd.DataFrame:
+    """The agreement score with the paper (``arhc.agreement``) of the full grid and of every reading
+    whose cells cover Tables 2, 4 and 6, beside the default's on the same seeds.
+
+    One row per (``reading``, ``label``): ``label`` is the reading's name, or ``default`` for the
+    default on that reading's seeds (``full``: the main grid); columns the three tables' terms,
+    the score, the number of scored cells and the fewest seeds behind one.
+    """
+    scored = agreement.from_names(cells[cells["section"] == "scored"])
+    rows = []
+    groups = [("full", "full", scored[scored["reading"] == "full"])]
+    for name in names:
+        mine = scored[scored["paired_with"] == name]
+        groups += [(name, label, mine[mine["reading"] == label]) for label in (name, DEFAULT)]
+    for reading, label, group in groups:
+        if set(group["table"]) != set(agreement.SCORED):
+            continue
+        terms = agreement.score_terms(group)
+        rows.append({"reading": reading, "label": label, **{f"{t}_term": v for t, v in terms.items()},
+                     "score": agreement.score(group), "cells": len(group), "n": int(group["n"].min())})
+    return pd.DataFrame(rows, columns=["reading", "label", *(f"{t}_term" for t in agreement.SCORED), "score", "cells", "n"])
+
+
+def agreement_markdown(cells: pd.DataFrame, names: Iterable[str]) -> list[str]:
+    """The report's agreement section: the score of the full grid and of each reading that has one."""
+    scores = agreement_scores(cells, names)
+    if scores.empty:
+        return []
+    out = ["## Agreement with the paper", "",
+           "One score, defined before any search (docs/readings.md#the-closest-reading): the root mean square of "
+           "ln(ours / paper) over the compared cells of Tables 2 (costs and stage-evaluation ratios to Short), 4 (costs) "
+           "and 6 (CAP, final covariance trace), each table weighted equally; lower is closer, 0.1 is about 10 % off.  "
+           "Shown for the main grid and for every reading that runs all the scenarios of those tables; a reading's "
+           "row is followed by the default on the same seeds.  Cells over legs that did not reach their goal count "
+           "as they are.", "",
+           "| reading | seeds | Table 2 | Table 4 | Table 6 | score | cells |", "|---|---|---|---|---|---|---|"]
+    for row in scores.to_dict("records"):
+        label = row["reading"] if row["label"] != DEFAULT else f"default (seeds of {row['reading']})"
+        terms = " | ".join(f"{math.sqrt(row[f'{t}_term']):.3f}" for t in agreement.SCORED)
+        out.append(f"| {label} | {row['n']} | {terms} | **{row['score']:.3f}** | {row['cells']} |")
+    out += ["", "Table columns: each table's own root mean square log ratio.", ""]
+    return out
+
+
+def stage_ratio_markdown(cells: pd.DataFrame, names: Iterable[str]) -> list[str]:
+    """Stage-evaluation ratios to Short of Long and each adaptive setting, both legs, under each reading."""
+    compute = cells[(cells["section"] == "compute") & cells["cell"].str.contains("stage_evals_")]
+    if compute.empty:
+        return []
+    out = ["## Stage-evaluations over Short, by reading", "",
+           "Table 2's ratio of mean stage-evaluations per leg (evaluations x stages, the measure of the paper's compute, "
+           "docs/readings.md#compute-counted) of Long and of each adaptive setting to Short, with 95 % paired bootstrap "
+           "CIs.  \"The short planning horizon uses the least amount of total processing, the long horizon uses the most, "
+           "and the adaptive approach falls between the two\" (Sec. V.A.1) asks for every adaptive ratio between 1 and "
+           "Long's.  A reading's row is followed by the default on the same seeds.", ""]
+    for leg in claims.NAV_LEGS:
+        header = ["reading", *RATIO_SETTINGS]
+        out += [f"**{'Outbound' if leg == 'there' else 'Return'} leg** (`stage_evals_{leg}_ratio`)", "",
+                "| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+        mine = compute[compute["cell"].str.endswith(f"stage_evals_{leg}_ratio")]
+        paper = {c.split(".")[1]: v for c, v in zip(mine["cell"], mine["paper"])}
+        out.append("| paper | " + " | ".join(format_number(paper[s]) if s in paper else "" for s in RATIO_SETTINGS) + " |")
+        rows = [("full", mine[mine["reading"] == "full"])]
+        for name in names:
+            paired = mine[mine["paired_with"] == name]
+            if not paired.empty:
+                rows += [(name, paired[paired["reading"] == name]),
+                         (f"default (seeds of {name})", paired[paired["reading"] == DEFAULT])]
+        for label, group in rows:
+            by_setting = {c.split(".")[1]: r for c, r in zip(group["cell"], group.to_dict("records"))}
+            out.append(f"| {label} | " + " | ".join(_with_ci(by_setting[s]) if s in by_setting else "" for s in RATIO_SETTINGS) + " |")
+        out.append("")
+    return out
 
 
 def judged_once_more_markdown(full_claims: pd.DataFrame, verdicts: pd.DataFrame, readings: Mapping[str, Reading]) -> str:

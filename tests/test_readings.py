@@ -94,7 +94,27 @@ def test_deviating_cells_are_judged_by_the_principle_they_fail() -> None:
         {"table": "table6", "row": "Case2", "column": "cap_m", "value": 1.0, "paper": 9.0, "p025": 0.5, "p975": 2.5, "n": 4, "ci_low": 0.8, "ci_high": 1.2},
     ])
     judged = readings.judge_cells(cells, tolerances)
-    assert judged["cell"].tolist() == ["table6.Case1.cap_m"] and judged["within"].tolist() == [True]
+    deviating = judged[judged["section"] == "deviating"]
+    assert deviating["cell"].tolist() == ["table6.Case1.cap_m"] and deviating["within"].tolist() == [True]
+    # both cells enter the agreement score
+    assert judged.loc[judged["section"] == "scored", "cell"].tolist() == ["table6.Case1.cap_m", "table6.Case2.cap_m"]
+
+
+def test_agreement_scores_of_the_full_grid_and_of_a_reading_on_its_seeds() -> None:
+    def cells(reading, paired_with, factor):
+        rows = [("table2.Short.cost_there", 100.0), ("table4.Long.with_info_back", 50.0), ("table6.Case1.cap_m", 2.0)]
+        return pd.DataFrame([{"cell": c, "section": "scored", "value": v * factor, "paper": v, "n": 10, "reading": reading,
+                              "paired_with": paired_with} for c, v in rows])
+    frame = pd.concat([cells("full", "", 1.0), cells("close", "close", math.exp(0.2)), cells("default", "close", math.exp(0.4)),
+                       cells("partial", "partial", 1.0).iloc[:1]], ignore_index=True)
+    scores = readings.agreement_scores(frame, ["close", "partial"]).set_index(["reading", "label"])["score"]
+    assert scores.to_dict() == pytest.approx({("full", "full"): 0.0, ("close", "close"): 0.2, ("close", "default"): 0.4})
+
+
+def test_stage_ratios_of_every_adaptive_setting_are_compute_cells() -> None:
+    for row in ("Long", "Adapt0", "Adapt1", "Adapt2", "Adapt3"):
+        for leg in ("there", "back"):
+            assert f"table2.{row}.stage_evals_{leg}_ratio" in readings.COMPUTE_CELLS
 
 
 def test_verdicts_on_the_same_seeds_come_from_the_claims_code() -> None:
