@@ -35,8 +35,8 @@ _search_path = "PYTHONPATH"
 os.environ[_search_path] = os.pathsep.join(filter(None, [workflow.basedir, os.environ.get(_search_path)]))
 
 
-# Console: an estimate of the time left under each "N of M steps done" line (arhc/progress.py).
-from arhc.progress import TimeLeft
+# Console: an estimate of the time left under each "N of M steps done" line (arhc/report/progress.py).
+from arhc.report.progress import TimeLeft
 
 _snakemake_logger = logging.getLogger("snakemake.logging")
 if not any(isinstance(handler, TimeLeft) for handler in _snakemake_logger.handlers):

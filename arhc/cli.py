@@ -21,7 +21,7 @@ numerics.apply()
 
 import yaml  # noqa: E402
 
-from .outputs import OutputError, OutputSet, json_writer, npz_writer  # noqa: E402
+from .atomic import OutputError, OutputSet, json_writer, npz_writer  # noqa: E402
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -102,7 +102,7 @@ def _interrupt_behind(error: BaseException) -> KeyboardInterrupt | SystemExit | 
 
 
 def _run(args: argparse.Namespace) -> int:
-    from .missions import run_scenario
+    from arhc.sim.missions import run_scenario
 
     if args.params is None:
         params = None
@@ -127,7 +127,7 @@ def _run(args: argparse.Namespace) -> int:
 def _fig4(out_dir: Path) -> int:
     if out_dir.exists() and not out_dir.is_dir():
         raise OutputError(f"--out {out_dir}: exists and is not a directory; give a folder")
-    from .figures.fig04 import write_figure4_outputs
+    from arhc.report.figures.fig04 import write_figure4_outputs
 
     paths = (out_dir / "fig04.csv", out_dir / "fig04.png")
     try:

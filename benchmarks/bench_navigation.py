@@ -12,7 +12,7 @@ import time
 
 import numpy as np
 
-from arhc.missions import run_scenario, settings
+from arhc.sim.missions import run_scenario, settings
 
 
 def main(n_seeds: int = 5) -> None:

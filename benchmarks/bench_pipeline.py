@@ -5,10 +5,10 @@
 
 The base revision is checked out in a temporary git worktree (``scripts/same_results.py``'s
 helpers); each tree runs every (scenario, setting, seed) of the sub-grid through
-``arhc.missions.run_scenario`` in one process, as a simulate job does, with one BLAS thread.
+``arhc.sim.missions.run_scenario`` in one process, as a simulate job does, with one BLAS thread.
 The trees alternate for ``--rounds`` rounds (base, new, base, new, ...) and each figure is the
 minimum over the rounds (the least disturbed by other jobs on a shared machine).  Reported:
-the CPU of the runs by scenario, the start-up of a job (``import arhc.missions`` and the
+the CPU of the runs by scenario, the start-up of a job (``import arhc.sim.missions`` and the
 planner warm-up) and the whole process CPU (start-up + runs), each with the ratio base / new.
 The last line scales them to the simulate jobs of each tree's full configuration
 (``config/config.yaml``): the runs' CPU times the seeds per setting over the sub-grid's, plus
@@ -36,9 +36,9 @@ RUNNER = r"""
 import json, resource, sys, time
 t0 = time.process_time()
 sys.path.insert(0, sys.argv[1])
-import arhc.missions
-from arhc.missions import run_scenario, settings
-from arhc.planner import warm_up
+import arhc.sim.missions
+from arhc.sim.missions import run_scenario, settings
+from arhc.sim.planner import warm_up
 t1 = time.process_time()
 warm_up()  # the tree's default backend
 t2 = time.process_time()
@@ -50,7 +50,7 @@ for scenario in json.loads(sys.argv[2]):
             run_scenario(scenario, setting, seed)
             runs.append([scenario, setting, seed, time.process_time() - start])
 usage = resource.getrusage(resource.RUSAGE_SELF)
-print(json.dumps({"file": arhc.missions.__file__, "import_s": t1 - t0, "warm_up_s": t2 - t1, "runs": runs,
+print(json.dumps({"file": arhc.sim.missions.__file__, "import_s": t1 - t0, "warm_up_s": t2 - t1, "runs": runs,
                   "process_s": usage.ru_utime + usage.ru_stime}))
 """
 

@@ -27,9 +27,9 @@ numerics.apply()
 
 import numpy as np  # noqa: E402
 
-from arhc.costs import PlanningProblem  # noqa: E402
-from arhc.planner import BACKENDS, PlanResult, plan  # noqa: E402
-from arhc.world import make_forest  # noqa: E402
+from arhc.sim.costs import PlanningProblem  # noqa: E402
+from arhc.sim.planner import BACKENDS, PlanResult, plan  # noqa: E402
+from arhc.sim.world import make_forest  # noqa: E402
 
 TARGET_COLD_MS, TARGET_WARM_MS, TARGET_GAP = 10.0, 5.0, 0.01
 

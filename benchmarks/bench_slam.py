@@ -26,10 +26,10 @@ import time  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-from arhc.dynamics import step  # noqa: E402
-from arhc.sensors import Camera, Imu, ImuSimulator, unicycle_specific_force  # noqa: E402
-from arhc.slam import BearingSlam, vehicle_prior_covariance  # noqa: E402
-from arhc.world import make_forest, seed_streams  # noqa: E402
+from arhc.sim.dynamics import step  # noqa: E402
+from arhc.sim.sensors import Camera, Imu, ImuSimulator, unicycle_specific_force  # noqa: E402
+from arhc.sim.slam import BearingSlam, vehicle_prior_covariance  # noqa: E402
+from arhc.sim.world import make_forest, seed_streams  # noqa: E402
 
 SPEED, DT, DURATION = 10.0, 0.05, 60.0
 

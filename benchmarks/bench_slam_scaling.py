@@ -22,8 +22,8 @@ import time  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-from arhc.sensors import Camera, Imu  # noqa: E402
-from arhc.slam import BearingSlam, vehicle_prior_covariance  # noqa: E402
+from arhc.sim.sensors import Camera, Imu  # noqa: E402
+from arhc.sim.slam import BearingSlam, vehicle_prior_covariance  # noqa: E402
 
 IN_VIEW = 8
 SIZES = (100, 300, 1000)

@@ -32,8 +32,8 @@ from arhc import numerics  # before numpy: one thread, the same kernels as the r
 
 numerics.apply()
 
-from arhc import costs, simulation
-from arhc.missions import run_scenario
+from arhc.sim import costs, simulation
+from arhc.sim.missions import run_scenario
 
 KERNELS = {
     costs: ("_rollout_with_jacobian", "_terms", "_batch_kernel", "_lattice_kernel", "_chain_rule", "_constraint_kernel", "_constrained_form_kernel"),
@@ -63,37 +63,37 @@ def breakdown(stats: pstats.Stats) -> list[tuple[str, float]]:
                 total += sum(e[3] for ck, e in v[4].items() if _matches(ck, *caller))
         return total
 
-    total = cum("arhc/missions.py", "run_scenario")
+    total = cum("arhc/sim/missions.py", "run_scenario")
     kernels = {name: cum(module.__name__.replace(".", "/") + ".py", name) for module, names in KERNELS.items() for name in names}
-    plan = cum("arhc/planner.py", "plan")
-    replan = cum("arhc/simulation.py", "_replan")
+    plan = cum("arhc/sim/planner.py", "plan")
+    replan = cum("arhc/sim/simulation.py", "_replan")
     # the optimiser: our driver of SLSQP's compiled step (backend slsqp) or scipy's minimize (slsqp-scipy, -fd)
-    driver = cum("arhc/planner.py", "_slsqp_core") + cum("scipy/optimize/_minimize.py", "minimize")
+    driver = cum("arhc/sim/planner.py", "_slsqp_core") + cum("scipy/optimize/_minimize.py", "minimize")
     core = sum(v[2] for k, v in raw.items() if k[0] == "~" and "slsqp" in k[2] and "minimize" not in k[2])
-    callbacks = cum("arhc/planner.py", "at")  # the memoised cost form every driver calls
+    callbacks = cum("arhc/sim/planner.py", "at")  # the memoised cost form every driver calls
     # kernel time under the callbacks: through linearise / evaluate / safety_constraints called by at / constraints
     under = 0.0
     for via in ("linearise", "evaluate", "safety_constraints"):
-        whole = cum("arhc/costs.py", via)
-        from_callbacks = edge(("arhc/costs.py", via), ("arhc/planner.py", "at")) + edge(
-            ("arhc/costs.py", via), ("arhc/planner.py", "constraints")
+        whole = cum("arhc/sim/costs.py", via)
+        from_callbacks = edge(("arhc/sim/costs.py", via), ("arhc/sim/planner.py", "at")) + edge(
+            ("arhc/sim/costs.py", via), ("arhc/sim/planner.py", "constraints")
         )
         if whole > 0:
-            inner = sum(edge(("arhc/costs.py", k), ("arhc/costs.py", via)) for k in KERNELS[costs] if k in kernels)
+            inner = sum(edge(("arhc/sim/costs.py", k), ("arhc/sim/costs.py", via)) for k in KERNELS[costs] if k in kernels)
             under += inner * from_callbacks / whole
     under += kernels.get("_constrained_form_kernel", 0.0)  # the fused callback kernel (all under the callbacks)
-    compiled = cum("arhc/planner.py", "_minimise_constrained_form")  # backend sqp: the whole solve, kernel included
-    search_generation = cum("arhc/planner.py", "candidate_sequences")
-    search_batch = cum("arhc/costs.py", "evaluate_batch") + cum("arhc/costs.py", "evaluate_lattice")
+    compiled = cum("arhc/sim/planner.py", "_minimise_constrained_form")  # backend sqp: the whole solve, kernel included
+    search_generation = cum("arhc/sim/planner.py", "candidate_sequences")
+    search_batch = cum("arhc/sim/costs.py", "evaluate_batch") + cum("arhc/sim/costs.py", "evaluate_lattice")
     batch_kernels = kernels["_batch_kernel"] + kernels["_lattice_kernel"]
-    search_starts = cum("arhc/planner.py", "distinct_starts")
+    search_starts = cum("arhc/sim/planner.py", "distinct_starts")
     planner_kernels = sum(v for k, v in kernels.items() if k != "_fly_steps")
     other_kernels = planner_kernels - under - batch_kernels
-    steps = cum("arhc/simulation.py", "_fly")  # the 20 Hz blocks: truth, IMU, SLAM predict, tally
-    vision = cum("arhc/simulation.py", "_vision")
-    update = cum("arhc/slam.py", "update")
-    fly = cum("arhc/simulation.py", "fly_leg")
-    flown_info = edge(("arhc/simulation.py", "information_cost"), ("arhc/simulation.py", "fly_leg"))
+    steps = cum("arhc/sim/simulation.py", "_fly")  # the 20 Hz blocks: truth, IMU, SLAM predict, tally
+    vision = cum("arhc/sim/simulation.py", "_vision")
+    update = cum("arhc/sim/slam.py", "update")
+    fly = cum("arhc/sim/simulation.py", "fly_leg")
+    flown_info = edge(("arhc/sim/simulation.py", "information_cost"), ("arhc/sim/simulation.py", "fly_leg"))
     rows = [
         ("planner: compiled SQP (backend sqp), its cost kernel included", compiled),
         ("planner: SLSQP driver, Python (ours, or scipy's wrapper)", driver - callbacks - core),

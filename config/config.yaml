@@ -30,7 +30,7 @@ batch_size:
   traces: 10
 
 # Scenarios and the settings simulated for each.  `params` overrides the scenario's defaults
-# (arhc.missions.default_params); an unknown key stops the workflow before any job runs.
+# (arhc.sim.missions.default_params); an unknown key stops the workflow before any job runs.
 # `seeds` (optional) overrides the global seeds for one scenario.
 scenarios:
   nav-fixed:        # Sec. V.A.1, Table 2, Figs. 5-6: fixed-radius (4 m) obstacles
@@ -69,7 +69,7 @@ readings:
   seeds: {first: 0, count: 20}
   quantities:
     first-sight-range-prior:
-      default: "from the detection geometry (arhc/slam.py): a tree first seen lies in the band just inside the 50 m range"
+      default: "from the detection geometry (arhc/sim/slam.py): a tree first seen lies in the band just inside the 50 m range"
       why: >-
         The paper does not say how a landmark is initialised from its first bearing.  A Gaussian
         range prior is the usual alternative; centred 1.5 sigma inside the 50 m range it keeps
@@ -197,7 +197,7 @@ bootstrap:
   confidence: 0.95
   seed: 20070820     # the resampling is seeded: the report is reproducible to the digit
 
-# Thresholds of the claims that are not numbers of the paper (arhc/claims.py).
+# Thresholds of the claims that are not numbers of the paper (arhc/report/claims.py).
 claims:
   intercept_cap_m: 10.0          # "intercepts the target": median closest approach below this
   peak_tolerance_s: 1.0          # "peaks at CAP": information-velocity peak within this of the CAP time
@@ -211,7 +211,7 @@ claims:
 # Inputs of the comparison with the paper.
 paper_values: config/paper_values.yaml
 tolerances: config/tolerances.yaml
-regression_bands: config/regression_bands.yaml   # made from the committed full run (python -m arhc.tolerance bands)
+regression_bands: config/regression_bands.yaml   # made from the committed full run (python -m arhc.report.tolerance bands)
 
 # Choices of this reproduction where the paper is silent or ambiguous (listed in report/index.md
 # beside the effective parameters of every scenario, which carry the remaining assumed values).
@@ -229,10 +229,10 @@ assumptions:
   - "Compute is compared as ratios between settings, never in seconds (the paper's are Matlab on 2007 hardware)."
   - "Intercept and standoff are run over the same seeds as the other scenarios although the paper shows one run each; tables report the mean, median and bootstrap CI over seeds."
   - "Snapshot times of Figs. 5, 9 and 12 are fractions of the run (the paper does not give them)."
-  - "SLAM (arhc/slam.py): 2D vehicle state [x, y, psi, u, v, b_ax, b_ay, b_g] (8 states; the paper's 3D estimator had 10) driven by the IMU at 20 Hz; bearings fused at 2 Hz with known data association.  Vehicle prior: start pose sigma 0.1 m / 0.01 rad, speed 0.1 m/s."
+  - "SLAM (arhc/sim/slam.py): 2D vehicle state [x, y, psi, u, v, b_ax, b_ay, b_g] (8 states; the paper's 3D estimator had 10) driven by the IMU at 20 Hz; bearings fused at 2 Hz with known data association.  Vehicle prior: start pose sigma 0.1 m / 0.01 rad, speed 0.1 m/s."
   - "Landmark initialisation (swept as readings, report/readings.md): unscented transform of the inverse bearing with a range prior from the detection geometry (a tree first seen was not visible from the previous epoch's pose, so it usually lies in the 5 m band inside the 50 m range); a tree entering through the field-of-view edge gets a wide prior (2R/3, R/sqrt(18)) and then only updates itself (consider update)."
   - "Linearity gate of the bearing update: distance / largest relative-position sigma above 10 updates the whole state, 2-10 only the landmark (Schmidt consider update), below 2 the bearing is skipped.  A heading process noise of 0.002 rad/sqrt(s) is added (tuned for NEES consistency, tests/test_slam.py).  Bearings closer than 1 m are not used."
-  - "IMU (arhc/sensors.py): gyro noise 0.003 rad/s and accelerometer noise 0.02 m/s^2 per 20 Hz sample, bias random walks 1e-4 rad/s/sqrt(s) and 1e-3 m/s^2/sqrt(s), residual turn-on biases 0.001 rad/s and 0.005 m/s^2 (calibrated at take-off).  With uncalibrated MEMS biases (0.01 rad/s, 0.1 m/s^2) straight flight leaves them unobservable and the estimate drifted by tens of metres within one leg (seed 0: 75 m), so legs were not reached."
+  - "IMU (arhc/sim/sensors.py): gyro noise 0.003 rad/s and accelerometer noise 0.02 m/s^2 per 20 Hz sample, bias random walks 1e-4 rad/s/sqrt(s) and 1e-3 m/s^2/sqrt(s), residual turn-on biases 0.001 rad/s and 0.005 m/s^2 (calibrated at take-off).  With uncalibrated MEMS biases (0.01 rad/s, 0.1 m/s^2) straight flight leaves them unobservable and the estimate drifted by tens of metres within one leg (seed 0: 75 m), so legs were not reached."
   - "The goal is a terminal set in the planner (Sec. II): navigation terms stop at the first planned stage inside the 4 m goal region.  Without it a vehicle with a 10 m turn radius that misses the region can orbit it (seen: every return leg of seeds 0-3 timed out at 120 s)."
   - "Exploration: 90 s, 3-sigma Mahalanobis safety cost (the fixed 4 m radius let 32-44 % of runs hit a tree: the prior errors, sigma 6.3 m, exceed it), W_u0 = W_nav0 = 0 (Table 5); prior map offset by N(0, 40 I) m^2 with P0 = 40 I."
   - "Intercept (target prior swept as readings): true target at (100, 50) m, its estimate offset by N(0, 40 I) m^2 with P0 = 40 I (the paper gives neither); W_u0 = 0 and no safety cost (Table 6 lists only W_info0 and W_nav0); the 4 m region around the target estimate is the planner's terminal set, as the navigation goal region (without it the squared-distance cost makes the 10 m-radius vehicle orbit the estimate: CAP 10.0 m median in Case4 even with a zero prior offset, 20 seeds), but the run always lasts 13 s; CAP = closest true distance in 13 s; trace(P_final) = trace of the relative covariance P_rel of the target."

@@ -2,7 +2,7 @@
 # printed.  Row and column keys are the ones the regenerated tables use (report/tables/*.csv).
 # Units: costs are dimensionless trajectory costs, "comp" is Matlab CPU seconds, CAP in m,
 # trace(P_final) in m^2.  Derived comparisons (e.g. compute ratios to Short) are computed from
-# these numbers by arhc.aggregate, never typed in here.
+# these numbers by arhc.report.aggregate, never typed in here.
 
 table1:  # Weights, navigation with control and navigation costs only (Sec. V.A.1)
   weights: {W_u0: 0.5, W_nav0: 0.0037, W_goal: 0.0037, W_safe: 1.0e+10, W_info0: 0.0}

@@ -2,7 +2,7 @@
 # (kinds not_compared / deviates in config/tolerances.yaml), from the committed full run:
 # the 95 % CI of the mean, or value / 1.5 .. value x 1.5 for CPU-time cells.  A change that
 # moves such a cell fails `snakemake check` and tests/test_report_tables.py; regenerate
-# this file (`python -m arhc.tolerance bands`) only in the commit that regenerates the report.
+# this file (`python -m arhc.report.tolerance bands`) only in the commit that regenerates the report.
 bands:
   table2.Adapt0.comp_back:
   - 0.026654404533332916

@@ -1,12 +1,12 @@
 # Tolerance of every compared cell of Tables 1-6: regenerated value ("ours", the mean over seeds
 # unless the column says otherwise) against config/paper_values.yaml.  `snakemake check` fails
-# and names each cell outside its tolerance (arhc/tolerance.py defines the kinds).
+# and names each cell outside its tolerance (arhc/report/tolerance.py defines the kinds).
 #
 # Every tolerance states a principle chosen before looking at our value; reasons never quote our
 # numbers (the report shows them).  A cell that fails its principle is listed as `deviates` with
 # why; it and every `not_compared` cell stay bounded by a regression band around the committed
 # full run (config/regression_bands.yaml), and every cost cell by its physical lower bound (the
-# straight-line cost of its leg, arhc/bounds.py).
+# straight-line cost of its leg, arhc/report/cost_bounds.py).
 #
 # kind:
 #   exact         |ours - paper| <= 1e-9 * max(|paper|, 1)            (configured inputs)
@@ -94,7 +94,7 @@ table2:
     principle: {kind: factor, tol: 2.0}
     cells: [Long, Adapt0, Adapt1, Adapt2, Adapt3]
     reason: *compute_deviation
-  # The same ratio counted in work instead of seconds (arhc.aggregate.COMPUTE_MEASURES): cost
+  # The same ratio counted in work instead of seconds (arhc.report.aggregate.COMPUTE_MEASURES): cost
   # evaluations, and stage-evaluations (evaluations x stages), the work of the paper's interpreted
   # cost loop.  Same principle as the CPU-second ratio, stated before the counts existed; the
   # cells that fail it (first full run with the counts) are listed as deviating.

@@ -14,7 +14,7 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
-from arhc.aggregate import read_frame, rows_differing_from  # noqa: E402
+from arhc.report.aggregate import read_frame, rows_differing_from  # noqa: E402
 
 
 def main(new_dir: str, committed_dir: str) -> int:

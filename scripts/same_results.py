@@ -25,14 +25,17 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 from arhc import numerics  # noqa: E402
-from arhc.results import differences  # noqa: E402
+from arhc.run_result import differences  # noqa: E402
 
 RUNNER = r"""
 import json, sys
 from pathlib import Path
 sys.path.insert(0, sys.argv[1])
 from arhc.cli import main
-from arhc.missions import settings
+try:
+    from arhc.sim.missions import settings
+except ImportError:  # a base revision before the two wings (arhc/sim, arhc/report)
+    from arhc.missions import settings
 out = Path(sys.argv[2])
 for scenario in json.loads(sys.argv[3]):
     for setting in settings(scenario):

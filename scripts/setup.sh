@@ -35,7 +35,7 @@ fi
 # of a run do not each compile them (~70 s of one core); ~1.5 s once they are cached.  The
 # planners' kernels and the closed loop's (SLAM, 20 Hz loop) compile in two processes at once.
 warm_up() { .venv/bin/python -c "from arhc import numerics; numerics.apply(); $1"; }
-warm_up "from arhc import planner, standoff; planner.warm_up(); standoff.warm_up()" &
+warm_up "from arhc.sim import planner, standoff_tracking; planner.warm_up(); standoff_tracking.warm_up()" &
 planners=$!
-warm_up "from arhc import simulation; simulation.warm_up()"
+warm_up "from arhc.sim import simulation; simulation.warm_up()"
 wait "$planners"

@@ -4,7 +4,7 @@
     python studies/readings.py standoff  [--seeds 20]   # eq. 35 rate by magnitude or signed
 
 Each line is one variant: statistics over seeds ``0 .. seeds-1`` of the regular scenario runs
-(``arhc.missions.run_scenario`` with a parameter override), nothing else is changed.
+(``arhc.sim.missions.run_scenario`` with a parameter override), nothing else is changed.
 """
 
 from __future__ import annotations
@@ -13,7 +13,7 @@ import argparse
 
 import numpy as np
 
-from arhc.missions import INTERCEPT_CASES, run_scenario
+from arhc.sim.missions import INTERCEPT_CASES, run_scenario
 
 
 def intercept(seeds: int) -> None:

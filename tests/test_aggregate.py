@@ -12,8 +12,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from arhc import aggregate
-from arhc.aggregate import Bootstrap
+from arhc.report import aggregate
+from arhc.report.aggregate import Bootstrap
 
 SETTINGS = ("Short", "Long", "Adapt0", "Adapt1", "Adapt2", "Adapt3")
 WEIGHTS = {"w_u0": 0.5, "w_nav0": 0.0037, "w_goal": 0.0037, "w_safe": 1e10, "w_info0": 0.0}

@@ -5,7 +5,7 @@ import math
 import pandas as pd
 import pytest
 
-from arhc import agreement
+from arhc.report import agreement
 
 
 def _cells(factor2=1.0, factor4=1.0, factor6=1.0, extra=()):

@@ -17,9 +17,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from arhc import claims, reporting
-from arhc.aggregate import Bootstrap
-from arhc.claims import ANY, FAILS, HOLDS, IDENTITY, INCONCLUSIVE, NOT_EVALUATED, Evidence, Hypothesis
+from arhc.report import claims, markdown_report
+from arhc.report.aggregate import Bootstrap
+from arhc.report.claims import ANY, FAILS, HOLDS, IDENTITY, INCONCLUSIVE, NOT_EVALUATED, Evidence, Hypothesis
 
 BOOT = Bootstrap(resamples=1000, confidence=0.95, seed=3)
 THRESHOLDS = {
@@ -397,7 +397,7 @@ def test_identities_are_reported_not_counted(tmp_path) -> None:
     assert rows.verdict.tolist() == [IDENTITY, FAILS]
     assert rows.kind.tolist() == ["identity", "result"]
     assert rows.note.iloc[0] == "code check: does not hold" and rows.evidence.iloc[0].startswith("identity: holds by construction")
-    text = reporting.claims_section(frame_)
+    text = markdown_report.claims_section(frame_)
     assert "**1 results:** ✅ holds: 0, ❌ does not hold: 1" in text
     assert "**1 identities** of the model, not counted as results (their numerical check of the code: does not hold: 1)" in text
     assert "the paper says “quote”" in text and "| Sec. X |" in text and "code check: does not hold" in text

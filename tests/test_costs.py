@@ -7,7 +7,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from arhc.costs import (
+from arhc.sim.costs import (
     CostModel,
     PlanningProblem,
     Weights,
@@ -22,9 +22,9 @@ from arhc.costs import (
     safety_constraints,
     scaled,
 )
-from arhc.dynamics import rollout, wrap_angle
-from arhc.information import predicted_information_trace
-from arhc.planner import lattice_layout, turn_rate_lattice
+from arhc.sim.dynamics import rollout, wrap_angle
+from arhc.sim.information import predicted_information_trace
+from arhc.sim.planner import lattice_layout, turn_rate_lattice
 
 TERMS = ("control", "navigation", "information", "safety")
 

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from arhc.dynamics import rollout, sinc, step, wrap_angle
+from arhc.sim.dynamics import rollout, sinc, step, wrap_angle
 
 
 def test_sinc_at_zero_is_one():

@@ -8,8 +8,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from arhc import bot
-from arhc.figures import common, cost_compute, fig04, fig05
+from arhc.sim import bearings_only
+from arhc.report.figures import common, cost_compute, fig04, fig05
 
 
 def test_ellipse_axes_of_a_rotated_covariance() -> None:
@@ -87,7 +87,7 @@ def test_write_figure4_outputs(tmp_path) -> None:
     csv_path, png_path = tmp_path / "out" / "fig04.csv", tmp_path / "out" / "fig04.png"
     fig04.write_figure4_outputs(csv_path, png_path)
     assert png_path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    pd.testing.assert_frame_equal(pd.read_csv(csv_path), bot.bot_example(), check_exact=False, rtol=1e-12)
+    pd.testing.assert_frame_equal(pd.read_csv(csv_path), bearings_only.bot_example(), check_exact=False, rtol=1e-12)
     assert sorted(p.name for p in csv_path.parent.iterdir()) == ["fig04.csv", "fig04.png"]  # no temp files left
 
 

@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from arhc import horizon
-from arhc.horizon import TABLE2, control_steps, effective_speed, n_stages, planning_horizon, shift_plan
+from arhc.sim import horizon
+from arhc.sim.horizon import TABLE2, control_steps, effective_speed, n_stages, planning_horizon, shift_plan
 
 R, U, TS = 50.0, 10.0, 0.5
 

@@ -1,4 +1,4 @@
-"""No import cycle between the modules of ``arhc``.
+"""No import cycle between the modules of ``arhc``, and the simulation wing never imports the reporting wing.
 
 Static: every module's source is parsed, nothing is imported.  An edge ``a -> b`` is any
 ``import`` of module ``b`` in ``a``, at module level or inside a function, absolute or relative;
@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import ast
 import pkgutil
+import subprocess
+import sys
 from collections.abc import Mapping
 from pathlib import Path
 
@@ -73,9 +75,45 @@ def cycles(graph: Mapping[str, set[str]]) -> list[list[str]]:
 
 def test_arhc_has_no_import_cycle() -> None:
     sources = modules(PACKAGE, "arhc")
-    assert {"arhc.bot", "arhc.cli", "arhc.figures.common"} <= sources.keys()  # subpackages are walked
+    assert {"arhc.sim.bearings_only", "arhc.cli", "arhc.report.figures.common"} <= sources.keys()  # subpackages are walked
     found = cycles(import_graph(sources))
     assert not found, "import cycles in arhc:\n" + "\n".join(" -> ".join(cycle) for cycle in found)
+
+
+def upward(graph: Mapping[str, set[str]], wing: str, forbidden: str) -> dict[str, set[str]]:
+    """Modules of ``wing`` and the modules of ``forbidden`` each imports (directly)."""
+    inside = lambda name, package: name == package or name.startswith(package + ".")  # noqa: E731
+    return {
+        module: {target for target in targets if inside(target, forbidden)}
+        for module, targets in graph.items()
+        if inside(module, wing) and any(inside(target, forbidden) for target in targets)
+    }
+
+
+def test_the_simulation_wing_never_imports_the_reporting_wing() -> None:
+    graph = import_graph(modules(PACKAGE, "arhc"))
+    assert {"arhc.sim.missions", "arhc.report.claims"} <= graph.keys()
+    found = upward(graph, "arhc.sim", "arhc.report")
+    assert not found, "arhc.sim imports arhc.report:\n" + "\n".join(f"{m} -> {sorted(t)}" for m, t in found.items())
+
+
+def test_importing_a_mission_loads_no_reporting_module() -> None:
+    # the same rule at run time, in a fresh interpreter (the acceptance one-liner of issue 25)
+    code = "import arhc.sim.missions, sys; assert not any(m.startswith('arhc.report') for m in sys.modules)"
+    subprocess.run([sys.executable, "-c", code], check=True, cwd=PACKAGE.parent)
+
+
+def test_an_upward_import_is_found(tmp_path: Path) -> None:
+    package = tmp_path / "pkg"
+    for sub in ("sim", "report"):
+        (package / sub).mkdir(parents=True)
+        (package / sub / "__init__.py").write_text("")
+    (package / "__init__.py").write_text("")
+    (package / "report" / "table.py").write_text("from ..sim import model\n")
+    (package / "sim" / "model.py").write_text("def f():\n    from pkg.report.table import x\n")
+    graph = import_graph(modules(package, "pkg"))
+    assert upward(graph, "pkg.sim", "pkg.report") == {"pkg.sim.model": {"pkg.report.table"}}
+    assert upward(graph, "pkg.report", "pkg.sim") == {"pkg.report.table": {"pkg.sim", "pkg.sim.model"}}
 
 
 def test_a_cycle_through_a_relative_import_in_a_function_is_found(tmp_path: Path) -> None:

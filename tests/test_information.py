@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from arhc.dynamics import rollout
-from arhc.information import (
+from arhc.sim.dynamics import rollout
+from arhc.sim.information import (
     bearing_information,
     eta_a,
     eta_d,
@@ -235,7 +235,7 @@ def test_predicted_information_rejects_bad_shapes(planning_problem):
 
 
 def test_position_information_traces_are_the_traces_of_the_inverses():
-    from arhc.information import position_information_traces
+    from arhc.sim.information import position_information_traces
 
     a = np.random.default_rng(4).normal(size=(50, 2, 2))
     p_rel = a @ np.swapaxes(a, 1, 2) + 0.1 * np.eye(2)

@@ -5,9 +5,9 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from arhc import simulation
-from arhc.missions import run_scenario
-from arhc.planner import plan
+from arhc.sim import simulation
+from arhc.sim.missions import run_scenario
+from arhc.sim.planner import plan
 
 pytestmark = pytest.mark.slow
 

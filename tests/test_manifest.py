@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from arhc import manifest
+from arhc.report import manifest
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -17,12 +17,12 @@ ROOT = Path(__file__).resolve().parents[1]
 def test_manifest_imports_no_numerical_or_simulation_module() -> None:
     """The workflow imports it while parsing: it must not pull in the numerical stack."""
     loaded = subprocess.run(
-        [sys.executable, "-c", "import sys, arhc.manifest; print(' '.join(sys.modules))"],
+        [sys.executable, "-c", "import sys, arhc.report.manifest; print(' '.join(sys.modules))"],
         capture_output=True, text=True, check=True, cwd=ROOT, env={"PYTHONPATH": str(ROOT)},
     ).stdout.split()
     third_party = ("numpy", "numba", "cvxpy", "scipy", "pandas", "matplotlib", "yaml")
     assert not [name for name in loaded if name.split(".")[0] in third_party]
-    assert [name for name in loaded if name.startswith("arhc")] == ["arhc", "arhc.manifest"]
+    assert [name for name in loaded if name.startswith("arhc")] == ["arhc", "arhc.report", "arhc.report.manifest"]
 
 
 def test_ids_kinds_and_order() -> None:
@@ -46,7 +46,7 @@ def test_consistent_with_config_paper_values_and_modules() -> None:
     assert set(schema["properties"]["figures"]["required"]) == {"dpi", *manifest.figures_of_kind("trace")}
     for figure, spec in manifest.FIGURES.items():
         module = "cost_compute" if spec.kind == "cost_compute" else figure
-        assert (ROOT / "arhc/figures" / f"{module}.py").is_file()
+        assert (ROOT / "arhc/report/figures" / f"{module}.py").is_file()
 
 
 @pytest.mark.parametrize(("kind", "scenario"), [("bot", "nav-fixed"), ("trace", None), ("plot", "nav-fixed")])

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from arhc.cli import main
-from arhc.missions import run_scenario
+from arhc.sim.missions import run_scenario
 
 pytestmark = pytest.mark.slow
 

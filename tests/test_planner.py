@@ -9,9 +9,9 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from arhc.costs import CostModel, PlanningProblem, Weights, evaluate, evaluate_batch, mahalanobis_shapes
-from arhc.dynamics import rollout
-from arhc.planner import BACKENDS, candidate_sequences, plan, swerve_then_pursue, turn_rate_lattice
+from arhc.sim.costs import CostModel, PlanningProblem, Weights, evaluate, evaluate_batch, mahalanobis_shapes
+from arhc.sim.dynamics import rollout
+from arhc.sim.planner import BACKENDS, candidate_sequences, plan, swerve_then_pursue, turn_rate_lattice
 
 
 def open_field(goal=(100.0, 80.0), n_stages: int = 10) -> PlanningProblem:
@@ -144,7 +144,7 @@ def test_finite_difference_backend_reaches_the_analytic_optimum(benchmark_instan
 def test_evaluation_count_is_every_call_of_the_cost_function(backend: str, monkeypatch: pytest.MonkeyPatch) -> None:
     """``n_optimiser_evaluations`` equals the calls of the compiled cost form counted from outside;
     ``n_evaluations`` adds the candidates, 2 comparisons per start and the final breakdown."""
-    import arhc.planner as planner
+    import arhc.sim.planner as planner
 
     calls = []
     real_form = planner.constrained_form
@@ -227,7 +227,7 @@ def test_swerves_hold_their_rate_then_pursue_the_goal() -> None:
 
 def test_a_simulation_job_loads_neither_scipy_optimize_nor_cvxpy() -> None:
     # the default backend needs SLSQP's compiled step only; the other backends import the rest when asked
-    code = "import sys, arhc.missions; print('scipy.optimize' in sys.modules, 'cvxpy' in sys.modules)"
+    code = "import sys, arhc.sim.missions; print('scipy.optimize' in sys.modules, 'cvxpy' in sys.modules)"
     loaded = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split()
     assert loaded == ["False", "False"]
 
@@ -236,7 +236,7 @@ def test_the_compiled_solver_is_loaded_from_numbas_cache_in_a_new_process() -> N
     """A numba function passed as an argument into a compiled call is compiled anew in every
     process (~20 s here); the planner's SQP entry names its objective inside, so it is cached."""
     code = ("from arhc import numerics; numerics.apply()\n"
-            "from arhc import planner; planner.warm_up('sqp')\n"
+            "from arhc.sim import planner; planner.warm_up('sqp')\n"
             "print(sum(planner._minimise_constrained_form.stats.cache_hits.values()))")  # fmt: skip
     hits = [int(subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout)
             for _ in range(2)]  # the first process may compile and write the cache

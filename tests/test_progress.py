@@ -5,7 +5,7 @@ from __future__ import annotations
 import io
 import logging
 
-from arhc.progress import TimeLeft, format_duration, time_left
+from arhc.report.progress import TimeLeft, format_duration, time_left
 
 
 def test_time_left_at_the_pace_so_far() -> None:

@@ -9,9 +9,9 @@ import pandas as pd
 import pytest
 import yaml
 
-from arhc import claims, readings
-from arhc.aggregate import Bootstrap
-from arhc.tolerance import Tolerance
+from arhc.report import claims, paper_readings
+from arhc.report.aggregate import Bootstrap
+from arhc.report.tolerance import Tolerance
 
 SECTION = {
     "seeds": {"first": 0, "count": 4},
@@ -25,17 +25,17 @@ SECTION = {
 
 
 def test_alternatives_are_named_readings_with_their_quantity_and_seeds() -> None:
-    found = readings.readings_of(SECTION)
+    found = paper_readings.readings_of(SECTION)
     assert list(found) == ["wide", "none", "fast"]
     assert found["wide"].quantity == "prior" and found["wide"].seeds == (0, 1, 2, 3)
     assert found["fast"].seeds == (0, 1)  # the quantity's own seeds
-    assert readings.reading_params({"duration_s": 13.0, "speed": 20.0}, found["fast"]) == {"duration_s": 13.0, "speed": 30.0}
+    assert paper_readings.reading_params({"duration_s": 13.0, "speed": 20.0}, found["fast"]) == {"duration_s": 13.0, "speed": 30.0}
 
 
 def test_a_reading_name_used_twice_is_an_error() -> None:
     twice = {**SECTION, "quantities": {**SECTION["quantities"], "other": {**SECTION["quantities"]["speed"], "alternatives": {"wide": {}}}}}
     with pytest.raises(ValueError, match="'wide' is used twice"):
-        readings.readings_of(twice)
+        paper_readings.readings_of(twice)
 
 
 def legs(scenario: str, values: dict[int, float], metric: str = "cap_m") -> pd.DataFrame:
@@ -44,17 +44,17 @@ def legs(scenario: str, values: dict[int, float], metric: str = "cap_m") -> pd.D
 
 def test_reading_data_replaces_its_scenarios_on_its_seeds_only() -> None:
     default = claims.Evidence(legs=pd.concat([legs("intercept", {0: 1.0, 1: 2.0, 7: 3.0}), legs("standoff", {0: 5.0, 7: 6.0})]), paper={})
-    reading = readings.readings_of(SECTION)["wide"]
-    paired = readings.on_seeds(default, reading.seeds)
+    reading = paper_readings.readings_of(SECTION)["wide"]
+    paired = paper_readings.on_seeds(default, reading.seeds)
     assert sorted(paired.legs["seed"]) == [0, 0, 1]
-    under = readings.substituted(paired, reading, legs("intercept", {0: 10.0, 1: 20.0, 9: 99.0}), [])
+    under = paper_readings.substituted(paired, reading, legs("intercept", {0: 10.0, 1: 20.0, 9: 99.0}), [])
     intercept = under.legs[under.legs["scenario"] == "intercept"].set_index("seed")["cap_m"]
     assert intercept.to_dict() == {0: 10.0, 1: 20.0}  # seed 9 is not a seed of the reading
     assert under.legs[under.legs["scenario"] == "standoff"]["cap_m"].tolist() == [5.0]  # untouched, same seeds
 
 
 def test_a_claim_is_robust_unless_an_alternative_changes_its_verdict() -> None:
-    found = readings.readings_of(SECTION)
+    found = paper_readings.readings_of(SECTION)
     verdicts = pd.DataFrame([
         {"claim": "a", "reading_name": "wide", "default": claims.HOLDS, "reading": claims.HOLDS},
         {"claim": "a", "reading_name": "fast", "default": claims.HOLDS, "reading": claims.HOLDS},
@@ -62,7 +62,7 @@ def test_a_claim_is_robust_unless_an_alternative_changes_its_verdict() -> None:
         {"claim": "b", "reading_name": "none", "default": claims.FAILS, "reading": claims.FAILS},
         {"claim": "b", "reading_name": "fast", "default": claims.FAILS, "reading": claims.INCONCLUSIVE},
     ])
-    robust = readings.robustness(verdicts, found).set_index("claim")["robust"]
+    robust = paper_readings.robustness(verdicts, found).set_index("claim")["robust"]
     assert robust["a"] == "robust"
     assert robust["b"] == "depends on prior, speed"
     full = pd.DataFrame([{"claim": c, "level": "claim", "kind": claims.RESULT, "verdict": v}
@@ -70,7 +70,7 @@ def test_a_claim_is_robust_unless_an_alternative_changes_its_verdict() -> None:
     # c: fewer seeds make it inconclusive under both, default and reading: no reading changes it
     verdicts = pd.concat([verdicts, pd.DataFrame([{"claim": "c", "reading_name": "wide", "default": claims.INCONCLUSIVE,
                                                     "reading": claims.INCONCLUSIVE}])], ignore_index=True)
-    once_more = readings.judged_once_more(full, verdicts).set_index("claim")["holds_under"]
+    once_more = paper_readings.judged_once_more(full, verdicts).set_index("claim")["holds_under"]
     assert once_more.to_dict() == {"a": "every", "b": "some", "c": "every"}
 
 
@@ -93,7 +93,7 @@ def test_deviating_cells_are_judged_by_the_principle_they_fail() -> None:
         {"table": "table6", "row": "Case1", "column": "cap_m", "value": 1.0, "paper": 2.0, "p025": 0.5, "p975": 2.5, "n": 4, "ci_low": 0.8, "ci_high": 1.2},
         {"table": "table6", "row": "Case2", "column": "cap_m", "value": 1.0, "paper": 9.0, "p025": 0.5, "p975": 2.5, "n": 4, "ci_low": 0.8, "ci_high": 1.2},
     ])
-    judged = readings.judge_cells(cells, tolerances)
+    judged = paper_readings.judge_cells(cells, tolerances)
     deviating = judged[judged["section"] == "deviating"]
     assert deviating["cell"].tolist() == ["table6.Case1.cap_m"] and deviating["within"].tolist() == [True]
     # both cells enter the agreement score
@@ -107,14 +107,14 @@ def test_agreement_scores_of_the_full_grid_and_of_a_reading_on_its_seeds() -> No
                               "paired_with": paired_with} for c, v in rows])
     frame = pd.concat([cells("full", "", 1.0), cells("close", "close", math.exp(0.2)), cells("default", "close", math.exp(0.4)),
                        cells("partial", "partial", 1.0).iloc[:1]], ignore_index=True)
-    scores = readings.agreement_scores(frame, ["close", "partial"]).set_index(["reading", "label"])["score"]
+    scores = paper_readings.agreement_scores(frame, ["close", "partial"]).set_index(["reading", "label"])["score"]
     assert scores.to_dict() == pytest.approx({("full", "full"): 0.0, ("close", "close"): 0.2, ("close", "default"): 0.4})
 
 
 def test_stage_ratios_of_every_adaptive_setting_are_compute_cells() -> None:
     for row in ("Long", "Adapt0", "Adapt1", "Adapt2", "Adapt3"):
         for leg in ("there", "back"):
-            assert f"table2.{row}.stage_evals_{leg}_ratio" in readings.COMPUTE_CELLS
+            assert f"table2.{row}.stage_evals_{leg}_ratio" in paper_readings.COMPUTE_CELLS
 
 
 def test_verdicts_on_the_same_seeds_come_from_the_claims_code() -> None:
@@ -123,6 +123,6 @@ def test_verdicts_on_the_same_seeds_come_from_the_claims_code() -> None:
     empty = claims.Evidence(legs=pd.DataFrame(columns=["scenario", "setting", "seed", "leg"]), paper=paper)
     thresholds = {"intercept_cap_m": 10.0, "peak_tolerance_s": 1.0, "peak_just_past_s": 5.0, "order_of_magnitude": 10.0,
                   "in_view_majority": 0.5, "early_late_fraction": 0.25, "monotone_rel_tol": 1e-3, "min_samples": 5}
-    out = readings.compare_claims(empty, empty, Bootstrap(resamples=200), thresholds)
+    out = paper_readings.compare_claims(empty, empty, Bootstrap(resamples=200), thresholds)
     assert len(out) == len(claims.CLAIMS)
     assert set(out.loc[out["kind"] == claims.RESULT, "reading"]) == {claims.NOT_EVALUATED}

@@ -20,9 +20,9 @@ from typing import Any
 import pytest
 
 from arhc.cli import main
-from arhc.missions import PARAMS, resolve_params
-from arhc.parameters import Choice, Count, Interval, Param, ParameterError, Real, Vector
-from arhc.results import DamagedResult, load_run, load_runs
+from arhc.sim.missions import PARAMS, resolve_params
+from arhc.sim.parameters import Choice, Count, Interval, Param, ParameterError, Real, Vector
+from arhc.run_result import DamagedResult, load_run, load_runs
 
 ARHC = [sys.executable, "-m", "arhc.cli"]
 
@@ -182,7 +182,7 @@ def test_an_interrupt_a_library_swallowed_still_leaves_nothing(tmp_path: Path, m
     import ctypes
     import ctypes.util
 
-    from arhc import missions
+    from arhc.sim import missions
 
     libc = ctypes.CDLL(ctypes.util.find_library("c"))
     compare = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_void_p)
@@ -244,7 +244,7 @@ def test_run_scenario_pins_blas_threads_of_an_importing_process() -> None:
     """Inside a process whose BLAS already runs 2 threads, a run gives the single-thread bits."""
     from threadpoolctl import threadpool_limits
 
-    from arhc.missions import run_scenario
+    from arhc.sim.missions import run_scenario
 
     def strip(result: dict) -> dict:
         return {k: v for k, v in result.items() if k not in ("wall_s", "comp_s", "legs")}

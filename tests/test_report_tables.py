@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from arhc.tolerance import compare_tables, failing_cells
+from arhc.report.tolerance import compare_tables, failing_cells
 
 ROOT = Path(__file__).resolve().parents[1]
 TABLES = [ROOT / "report" / "tables" / f"table{n}.csv" for n in range(1, 7)]

@@ -6,7 +6,7 @@ import subprocess
 
 import pandas as pd
 
-from arhc import reporting
+from arhc.report import markdown_report
 
 
 def test_the_longest_stretch_splits_at_idle_gaps_and_skips_a_later_small_rerun() -> None:
@@ -14,8 +14,8 @@ def test_the_longest_stretch_splits_at_idle_gaps_and_skips_a_later_small_rerun()
         {"start": [0.0, 5.0, 500.0, 510.0, 505.0, 2000.0], "end": [10.0, 20.0, 520.0, 530.0, 600.0, 2001.0], "rule": "r"}
     )
     jobs["wall_s"] = jobs["end"] - jobs["start"]
-    assert sorted(reporting.longest_stretch(jobs, gap_s=60.0)["start"]) == [500.0, 505.0, 510.0]
-    assert len(reporting.longest_stretch(jobs, gap_s=2000.0)) == 6
+    assert sorted(markdown_report.longest_stretch(jobs, gap_s=60.0)["start"]) == [500.0, 505.0, 510.0]
+    assert len(markdown_report.longest_stretch(jobs, gap_s=2000.0)) == 6
 
 
 def test_job_times_from_benchmark_files(tmp_path) -> None:
@@ -23,11 +23,11 @@ def test_job_times_from_benchmark_files(tmp_path) -> None:
     folder.mkdir(parents=True)
     for name, seconds in (("a.tsv", 2.0), ("b.tsv", 3.0)):
         (folder / name).write_text(f"s\th:m:s\tmax_rss\tcpu_time\n{seconds}\t0:00:0{int(seconds)}\t1.0\t{seconds / 2}\n")
-    per_rule, totals = reporting.job_times([folder / "a.tsv", folder / "b.tsv", folder / "missing.tsv"])
+    per_rule, totals = markdown_report.job_times([folder / "a.tsv", folder / "b.tsv", folder / "missing.tsv"])
     assert per_rule.to_dict("records") == [{"rule": "simulate", "jobs": 2, "wall_s": 5.0, "cpu_s": 2.5}]
     assert totals["jobs"] == 2 and totals["missing"] == 1 and totals["cpu_s"] == 2.5
     (folder / "b.cpu").write_text("2.75\n")  # a job's own record replaces the sampled cpu_time
-    per_rule, totals = reporting.job_times([folder / "a.tsv", folder / "b.tsv"])
+    per_rule, totals = markdown_report.job_times([folder / "a.tsv", folder / "b.tsv"])
     assert per_rule.loc[0, "cpu_s"] == totals["cpu_s"] == 1.0 + 2.75
 
 
@@ -55,7 +55,7 @@ def write_sample_index(tmp_path, words: int = 1) -> str:
               "bootstrap": {"resamples": 100, "confidence": 0.95, "seed": 1},
               "assumptions": [" ".join(["an assumption"] * words)], "scenarios": {"nav-fixed": {"params": {"n_trees": 100}}}}
     out = tmp_path / "report" / "index.md"
-    reporting.write_index(
+    markdown_report.write_index(
         out, tables=[tmp_path / "table2.md"], summaries=[tmp_path / "summary-nav-fixed.md"], figures=[tmp_path / "report/figures/fig06.png"],
         params=[params], claims=tmp_path / "claims.csv", cells=tmp_path / "cells.csv", reruns=tmp_path / "reruns.csv",
         config=config, benchmarks=[],
@@ -97,10 +97,10 @@ def test_the_revision_is_dirty_for_changed_code_not_for_regenerated_report_files
     git("add", ".")
     git("commit", "-qm", "first")
     monkeypatch.chdir(tmp_path / "report")  # the pipeline runs below the root: the rule holds from anywhere
-    clean = reporting.code_revision()
+    clean = markdown_report.code_revision()
     assert clean and not clean.endswith("-dirty")
     (tmp_path / "report/index.md").write_text("regenerated\n")
     (tmp_path / "untracked.txt").write_text("scratch\n")
-    assert reporting.code_revision() == clean
+    assert markdown_report.code_revision() == clean
     (tmp_path / "code.py").write_text("x = 2\n")
-    assert reporting.code_revision() == f"{clean}-dirty"
+    assert markdown_report.code_revision() == f"{clean}-dirty"

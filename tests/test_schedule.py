@@ -6,13 +6,13 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from arhc import horizon
-from arhc.costs import Weights
-from arhc.horizon import TABLE2, HorizonSetting, control_steps, planning_horizon
-from arhc.missions import PARAMS, resolve_params, run_scenario
-from arhc.receding import ReplanSchedule, ScheduleOptions
-from arhc.simulation import ClosedLoop, GroundTruth, Leg, LoopConfig
-from arhc.world import seed_streams
+from arhc.sim import horizon
+from arhc.sim.costs import Weights
+from arhc.sim.horizon import TABLE2, HorizonSetting, control_steps, planning_horizon
+from arhc.sim.missions import PARAMS, resolve_params, run_scenario
+from arhc.sim.schedule import ReplanSchedule, ScheduleOptions
+from arhc.sim.simulation import ClosedLoop, GroundTruth, Leg, LoopConfig
+from arhc.sim.world import seed_streams
 
 R, U, TS, DT = 50.0, 10.0, 0.5, 0.05
 #: T_plan 3.5 s (7 stages, T_c 0.7 s) normally, 1.5 s (3 stages, T_c 0.3 s) after a trigger.

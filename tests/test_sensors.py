@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from scipy.stats import chi2
 
-from arhc.sensors import Camera, Imu, ImuSimulator, unicycle_specific_force
+from arhc.sim.sensors import Camera, Imu, ImuSimulator, unicycle_specific_force
 
 
 def _chi2_bounds(dof: int, p: float = 1e-3) -> tuple[float, float]:

@@ -8,12 +8,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from arhc import horizon
-from arhc.bounds import straight_line_cost
-from arhc.costs import Weights
-from arhc.receding import ReplanSchedule
-from arhc.simulation import ClosedLoop, GroundTruth, Leg, LoopConfig
-from arhc.world import seed_streams
+from arhc.sim import horizon
+from arhc.report.cost_bounds import straight_line_cost
+from arhc.sim.costs import Weights
+from arhc.sim.schedule import ReplanSchedule
+from arhc.sim.simulation import ClosedLoop, GroundTruth, Leg, LoopConfig
+from arhc.sim.world import seed_streams
 
 WEIGHTS = Weights(w_u0=0.5, w_nav0=0.0037, w_goal=0.0037, w_safe=1e10, w_info0=0.0)
 
@@ -87,7 +87,7 @@ def test_straight_line_bound_by_explicit_flight() -> None:
 
 
 def _loop_in_a_forest(**config) -> ClosedLoop:
-    from arhc.world import make_forest
+    from arhc.sim.world import make_forest
 
     forest = make_forest(np.random.default_rng(7))
     config = LoopConfig(legs=(Leg("there", (300.0, 0.0), 120.0, 4.0),), start_pose=(0.0, 0.0, 0.0),
@@ -97,8 +97,8 @@ def _loop_in_a_forest(**config) -> ClosedLoop:
 
 def _fly_step_by_step(loop: ClosedLoop, turn_rates, schedule: ReplanSchedule, goal, goal_radius: float, steps: int):
     """The 20 Hz loop written out with the models' own one-step functions (the reference of _fly_steps)."""
-    from arhc.dynamics import step
-    from arhc.world import Forest
+    from arhc.sim.dynamics import step
+    from arhc.sim.world import Forest
 
     cfg, forest = loop.cfg, Forest(loop.truth.landmarks, loop.truth.trunk_radius)
     w_u0, w_nav0 = cfg.cost_weights

@@ -6,10 +6,10 @@ from filterpy.kalman import MerweScaledSigmaPoints, unscented_transform
 from scipy.integrate import solve_ivp
 from scipy.stats import chi2
 
-from arhc.dynamics import step, wrap_angle
-from arhc.sensors import Camera, Imu, ImuSimulator, unicycle_specific_force
-from arhc.slam import SIGMA_SPREAD_SQ, BearingSlam, _unscented_weights, bearing_sigmas, propagate_vehicle, vehicle_prior_covariance
-from arhc.world import make_forest, seed_streams
+from arhc.sim.dynamics import step, wrap_angle
+from arhc.sim.sensors import Camera, Imu, ImuSimulator, unicycle_specific_force
+from arhc.sim.slam import SIGMA_SPREAD_SQ, BearingSlam, _unscented_weights, bearing_sigmas, propagate_vehicle, vehicle_prior_covariance
+from arhc.sim.world import make_forest, seed_streams
 
 SPEED, DT = 10.0, 0.05
 QUIET_IMU = Imu(gyro_sigma=1e-7, accel_sigma=1e-7, gyro_bias_walk=0.0, accel_bias_walk=0.0, gyro_bias_sigma0=1e-7, accel_bias_sigma0=1e-7)

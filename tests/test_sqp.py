@@ -1,4 +1,4 @@
-"""The compiled SQP (arhc.sqp): the QP against its optimality conditions, the SQP against closed forms."""
+"""The compiled SQP (arhc.sim.sqp): the QP against its optimality conditions, the SQP against closed forms."""
 
 from __future__ import annotations
 
@@ -6,9 +6,9 @@ import numba
 import numpy as np
 import pytest
 
-from arhc import sqp
-from arhc.costs import CostModel
-from arhc.planner import _barrier_constrained_form, plan
+from arhc.sim import sqp
+from arhc.sim.costs import CostModel
+from arhc.sim.planner import _barrier_constrained_form, plan
 
 
 def test_qp_meets_the_karush_kuhn_tucker_conditions_on_random_problems() -> None:

@@ -5,9 +5,9 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from arhc import dynamics
-from arhc.sensors import Camera
-from arhc.standoff import (
+from arhc.sim import dynamics
+from arhc.sim.sensors import Camera
+from arhc.sim.standoff_tracking import (
     STANDOFF_HORIZON,
     StandoffParams,
     StandoffPlanner,
@@ -142,7 +142,7 @@ def test_plans_reach_scipys_slsqp_optimum(monkeypatch, weight_scale: float):
     scaled by 1e8 both optimise (docs/readings.md#cooperative-standoff)."""
     from scipy.optimize import minimize
 
-    from arhc import standoff
+    from arhc.sim import standoff_tracking
 
     problems = []
 
@@ -150,18 +150,18 @@ def test_plans_reach_scipys_slsqp_optimum(monkeypatch, weight_scale: float):
         problems.append((arguments, initial, lo, hi))
         return compiled(arguments, initial, lo, hi, max_iterations, tolerance)
 
-    compiled = standoff._minimise_standoff
-    monkeypatch.setattr(standoff, "_minimise_standoff", recorded)
+    compiled = standoff_tracking._minimise_standoff
+    monkeypatch.setattr(standoff_tracking, "_minimise_standoff", recorded)
     run_standoff(StandoffParams(duration_s=30.0), np.random.default_rng(2))
     close = moved = 0
     for arguments, initial, lo, hi in problems:
         arguments = arguments[:7] + (arguments[7] * weight_scale,) + arguments[8:]
-        x = compiled(arguments, initial, lo, hi, standoff.MAX_ITERATIONS, standoff.TOLERANCE)[0]
+        x = compiled(arguments, initial, lo, hi, standoff_tracking.MAX_ITERATIONS, standoff_tracking.TOLERANCE)[0]
         objective = lambda u: _standoff_form(*arguments, u)[0]  # noqa: E731
         gap = lambda u: _standoff_form(*arguments, u)[2]  # noqa: E731
         reference = minimize(objective, initial, method="SLSQP", bounds=list(zip(lo, hi)),
                              constraints=[{"type": "ineq", "fun": gap}],
-                             options={"ftol": standoff.TOLERANCE, "maxiter": standoff.MAX_ITERATIONS})  # fmt: skip
+                             options={"ftol": standoff_tracking.TOLERANCE, "maxiter": standoff_tracking.MAX_ITERATIONS})  # fmt: skip
         if np.all(gap(reference.x) >= -1e-6):  # infeasible starts (inside the radius) fall back either way
             met = np.all(gap(x) >= -1e-6)
             close += bool(met and objective(x) <= objective(reference.x) + 0.01 * abs(objective(reference.x)))

@@ -10,8 +10,8 @@ import pandas as pd
 import pytest
 import yaml
 
-from arhc import tolerance
-from arhc.tolerance import Tolerance
+from arhc.report import tolerance
+from arhc.report.tolerance import Tolerance
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPER = {"table2": {"Short": {"cost_there": 100.0, "comp_there": 10.0}, "Long": {"cost_there": 100.0, "comp_there": 40.0}}}

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from arhc.world import Forest, make_forest, seed_streams
+from arhc.sim.world import Forest, make_forest, seed_streams
 
 
 def test_same_seed_same_forest_and_streams():

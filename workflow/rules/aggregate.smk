@@ -7,7 +7,7 @@ rule aggregate:
     """Tidy per-leg frame of one scenario and the effective parameters of its settings."""
     input:
         runs=lambda wildcards: run_files(wildcards.scenario),
-        code=code("aggregate"),
+        code=code("report/aggregate"),
     output:
         legs="results/aggregate/{scenario}/legs.csv",
         params="results/aggregate/{scenario}/params.json",

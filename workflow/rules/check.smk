@@ -10,7 +10,7 @@ rule compare:
         bands=repo(config["regression_bands"]),
         reruns=[rerun for rerun, _ in RERUNS],
         batch_runs=[batch for _, batch in RERUNS],
-        code=code("tolerance", "aggregate"),
+        code=code("report/tolerance", "report/aggregate"),
     output:
         cells=report(
             "report/data/compare/cells.csv",
@@ -39,7 +39,7 @@ rule claims:
         paper=repo(config["paper_values"]),
         traces=[path for scenario in SCENARIOS for path in trace_files(scenario, KEPT_TRACE)],
         trace_results=[path for scenario in SCENARIOS for path in trace_files(scenario, KEPT_TRACE_RESULT)],
-        code=code("claims", "aggregate", "results", "sensors", "dynamics", "bot"),
+        code=code("report/claims", "report/aggregate", "run_result", "sim/sensors", "sim/dynamics", "sim/bearings_only"),
     output:
         report(
             "report/data/claims.csv",
@@ -68,7 +68,7 @@ rule check:
     input:
         cells="report/data/compare/cells.csv",
         reruns="report/data/compare/reruns.csv",
-        code=code("tolerance"),
+        code=code("report/tolerance"),
     output:
         "results/check.txt",
     log:

@@ -9,7 +9,7 @@
 import re
 from pathlib import Path
 
-from arhc import manifest
+from arhc.report import manifest
 
 
 def cancel_scheduler_timers():
@@ -184,7 +184,7 @@ def _check_config():
                 f"config figures.{figure}: scenario {scenario}, settings {settings}, seed {run['seed']} "
                 f"must be listed in traces.{scenario}"
             )
-    from arhc.missions import resolve_params
+    from arhc.sim.missions import resolve_params
 
     for scenario in SCENARIOS:
         try:
@@ -276,25 +276,16 @@ def benchmark_files():
 
 
 # Code inputs: a job re-runs when the `arhc` code behind its output changes (Snakemake's own
-# `code` trigger only sees the rule's script).  Simulations depend on every module but the
-# pipeline-side ones, so editing a figure, table or claim never re-simulates.
-PIPELINE_MODULES = {
-    "aggregate.py",
-    "bounds.py",
-    "claims.py",
-    "tolerance.py",
-    "reporting.py",
-    "htmlreport.py",
-    "progress.py",
-    "bot.py",
-    "manifest.py",
-    "readings.py",
-}
-SIMULATION_CODE = sorted(str(path) for path in Path(repo("arhc")).glob("*.py") if path.name not in PIPELINE_MODULES)
+# `code` trigger only sees the rule's script).  Simulations depend on the simulation wing
+# `arhc/sim` and the shared base `arhc/*.py`, never on `arhc/report`, so editing a figure,
+# table or claim never re-simulates.
+SIMULATION_CODE = sorted(
+    str(path) for pattern in ("*.py", "sim/*.py") for path in Path(repo("arhc")).glob(pattern)
+)
 
 
 def code(*modules):
-    """Source files of `arhc` modules, e.g. code("aggregate", "figures/common")."""
+    """Source files of `arhc` modules, e.g. code("report/aggregate", "report/figures/common")."""
     return [repo(f"arhc/{module}.py") for module in dict.fromkeys(modules)]
 
 
@@ -316,8 +307,8 @@ ALL_PRODUCTS = [
 ]
 
 
-# -- readings (config `readings`, arhc/readings.py) -------------------------------------------
-from arhc import readings as readings_module
+# -- readings (config `readings`, arhc/report/paper_readings.py) -------------------------------------------
+from arhc.report import paper_readings as readings_module
 
 READINGS = readings_module.readings_of(config["readings"])
 #: Scenarios whose claims read traces: their reading runs write a trace for every seed.
@@ -372,7 +363,7 @@ def reading_traces(reading, pattern=READING_TRACE):
 
 def _check_readings():
     """Readings of configured scenarios, seed blocks as the main grid's, overrides valid."""
-    from arhc.missions import resolve_params
+    from arhc.sim.missions import resolve_params
 
     for name, reading in READINGS.items():
         where = f"config readings.quantities.{reading.quantity}"

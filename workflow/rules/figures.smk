@@ -1,4 +1,4 @@
-# Figures 4-13 (listed in arhc/manifest.py).  Figure rules read aggregates or traces only:
+# Figures 4-13 (listed in arhc/report/manifest.py).  Figure rules read aggregates or traces only:
 # restyling never re-simulates.  Every figure's caption comes from the manifest through the
 # `heading` and `caption` params of ../report/figure.rst; the HTML report files each under its
 # scenario with its number and title as labels.
@@ -7,7 +7,7 @@
 rule fig04:
     """Figure 4: information, its velocity and acceleration in the bearings-only example."""
     input:
-        code=code("bot", "information", "figures/fig04", "figures/common"),
+        code=code("sim/bearings_only", "sim/information", "report/figures/fig04", "report/figures/common"),
     output:
         png=report(
             "report/figures/fig04.png",
@@ -35,7 +35,7 @@ rule cost_compute_figure:
     input:
         legs=lambda wildcards: f"report/data/{COST_COMPUTE_FIGURES[wildcards.figure].scenario}/legs.csv",
         reading_legs=lambda wildcards: reading_beside(COST_COMPUTE_FIGURES[wildcards.figure].scenario),
-        code=code("figures/cost_compute", "figures/common"),
+        code=code("report/figures/cost_compute", "report/figures/common"),
     output:
         report(
             "report/figures/{figure}.png",
@@ -70,7 +70,7 @@ rule trace_figure:
     input:
         traces=lambda wildcards: traced_run(wildcards.figure),
         results=lambda wildcards: traced_run(wildcards.figure, KEPT_TRACE_RESULT),
-        code=lambda wildcards: code(f"figures/{wildcards.figure}", "figures/common"),
+        code=lambda wildcards: code(f"report/figures/{wildcards.figure}", "report/figures/common"),
     output:
         report(
             "report/figures/{figure}.png",

@@ -13,7 +13,7 @@ rule report_index:
         cells="report/data/compare/cells.csv",
         reruns="report/data/compare/reruns.csv",
         readings="report/data/readings/verdicts.csv",
-        code=code("reporting", "manifest", "readings"),
+        code=code("report/markdown_report", "report/manifest", "report/paper_readings"),
     output:
         "report/index.md",
     log:
@@ -36,7 +36,7 @@ rule report_description:
         claims="report/data/claims.csv",
         cells="report/data/compare/cells.csv",
         reruns="report/data/compare/reruns.csv",
-        code=code("htmlreport", "reporting", "manifest"),
+        code=code("report/html_report", "report/markdown_report", "report/manifest"),
     output:
         "report/workflow.rst",
     log:

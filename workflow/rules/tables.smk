@@ -1,11 +1,11 @@
-# Tables 1-6 of the paper (arhc/manifest.py) beside its values, and a summary of every scenario's runs.
+# Tables 1-6 of the paper (arhc/report/manifest.py) beside its values, and a summary of every scenario's runs.
 
 
 rule table:
     """One of Tables 1-6: regenerated cells (mean, median, 95% CI) beside the paper's values."""
     input:
         unpack(table_inputs),
-        code=code("aggregate", "bounds", "manifest"),
+        code=code("report/aggregate", "report/cost_bounds", "report/manifest"),
     output:
         csv=report(
             "report/tables/{table}.csv",
@@ -38,7 +38,7 @@ rule summary_table:
     """Every metric of one scenario per setting and leg (mean, median, 95% CI, counts)."""
     input:
         legs="report/data/{scenario}/legs.csv",
-        code=code("aggregate"),
+        code=code("report/aggregate"),
     output:
         csv=report(
             "report/tables/summary-{scenario}.csv",

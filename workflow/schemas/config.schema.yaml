@@ -31,7 +31,7 @@ $defs:
     items: {enum: [Adapt]}
   params:
     type: object
-    description: overrides of arhc.missions.default_params(scenario); keys checked by arhc
+    description: overrides of arhc.sim.missions.default_params(scenario); keys checked by arhc
   forest_scenario:
     type: object
     additionalProperties: false

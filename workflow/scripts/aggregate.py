@@ -2,8 +2,8 @@
 
 import sys
 
-from arhc import aggregate
-from arhc.results import load_runs
+from arhc.report import aggregate
+from arhc.run_result import load_runs
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 

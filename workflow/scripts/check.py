@@ -2,8 +2,8 @@
 
 import sys
 
-from arhc import aggregate, tolerance
-from arhc.outputs import write_text
+from arhc.report import aggregate, tolerance
+from arhc.atomic import write_text
 
 log = open(snakemake.log[0], "w")
 failures = tolerance.failing_cells(aggregate.read_frame(snakemake.input.cells)) + tolerance.failing_reruns(

@@ -2,7 +2,7 @@
 
 import sys
 
-from arhc import aggregate, claims
+from arhc.report import aggregate, claims
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 

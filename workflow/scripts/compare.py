@@ -2,7 +2,7 @@
 
 import sys
 
-from arhc import aggregate, tolerance
+from arhc.report import aggregate, tolerance
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 

@@ -2,7 +2,7 @@
 
 import sys
 
-from arhc.figures.fig04 import write_figure4_outputs
+from arhc.report.figures.fig04 import write_figure4_outputs
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 

@@ -1,13 +1,13 @@
-"""Render one figure with its module in arhc.figures and save it as PNG."""
+"""Render one figure with its module in arhc.report.figures and save it as PNG."""
 
 import importlib
 import sys
 
-from arhc.figures.common import save_figure
+from arhc.report.figures.common import save_figure
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 
-module = importlib.import_module(f"arhc.figures.{snakemake.params.module}")
+module = importlib.import_module(f"arhc.report.figures.{snakemake.params.module}")
 data = {name: paths for name, paths in snakemake.input.items() if name != "code"}
 figure = module.render(**data, **snakemake.params.options)
 save_figure(figure, snakemake.output[0], dpi=snakemake.params.dpi)

@@ -4,14 +4,14 @@ import json
 import sys
 from pathlib import Path
 
-from arhc import aggregate, claims, readings, tolerance
+from arhc.report import aggregate, claims, paper_readings, tolerance
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 
 inp = snakemake.input
-reading = readings.readings_of(snakemake.config["readings"])[snakemake.wildcards.reading]
+reading = paper_readings.readings_of(snakemake.config["readings"])[snakemake.wildcards.reading]
 evidence = claims.Evidence.load(legs=inp.legs, paper=inp.paper, fig04=inp.fig04, traces=zip(inp.traces, inp.trace_results, strict=True))
-verdicts, cells = readings.evaluate_reading(
+verdicts, cells = paper_readings.evaluate_reading(
     reading,
     evidence,
     params={s: json.loads(Path(p).read_text()) for s, p in zip(snakemake.params.scenarios, inp.params, strict=True)},

@@ -4,20 +4,20 @@ import sys
 
 import pandas as pd
 
-from arhc import aggregate, readings, tolerance
-from arhc.reporting import wrap_prose
-from arhc.outputs import write_text
+from arhc.report import aggregate, paper_readings, tolerance
+from arhc.report.markdown_report import wrap_prose
+from arhc.atomic import write_text
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 
 inp = snakemake.input
 section = snakemake.params.section
-all_readings = readings.readings_of(section)
+all_readings = paper_readings.readings_of(section)
 verdicts = pd.concat([aggregate.read_frame(p) for p in inp.verdicts], ignore_index=True)
 tolerances = tolerance.load_tolerances(inp.tolerances, inp.paper)
-full = readings.judge_cells(pd.concat([aggregate.read_frame(p) for p in inp.tables], ignore_index=True), tolerances)
+full = paper_readings.judge_cells(pd.concat([aggregate.read_frame(p) for p in inp.tables], ignore_index=True), tolerances)
 cells = pd.concat([full.assign(reading="full", paired_with=""), *[aggregate.read_frame(p) for p in inp.cells]], ignore_index=True)
 full_claims = aggregate.read_frame(inp.claims)
 aggregate.write_frame(verdicts, snakemake.output.verdicts)
 aggregate.write_frame(cells, snakemake.output.cells)
-write_text(snakemake.output.md, wrap_prose(readings.markdown(section, all_readings, verdicts, cells, full_claims)))
+write_text(snakemake.output.md, wrap_prose(paper_readings.markdown(section, all_readings, verdicts, cells, full_claims)))

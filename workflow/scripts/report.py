@@ -2,11 +2,11 @@
 
 import sys
 
-from arhc import reporting
+from arhc.report import markdown_report
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 
-reporting.write_index(
+markdown_report.write_index(
     snakemake.output[0],
     tables=snakemake.input.tables,
     summaries=snakemake.input.summaries,

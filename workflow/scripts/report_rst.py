@@ -2,11 +2,11 @@
 
 import sys
 
-from arhc import htmlreport
+from arhc.report import html_report
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 
-htmlreport.write_workflow_rst(
+html_report.write_workflow_rst(
     snakemake.output[0],
     claims=snakemake.input.claims,
     cells=snakemake.input.cells,

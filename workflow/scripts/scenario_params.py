@@ -1,13 +1,13 @@
 """Write one scenario's parameter overrides as YAML (the file `arhc run --params` reads).
 
-The overrides were checked against arhc.missions.resolve_params when the workflow was parsed.
+The overrides were checked against arhc.sim.missions.resolve_params when the workflow was parsed.
 """
 
 import sys
 
 import yaml
 
-from arhc.outputs import write_text
+from arhc.atomic import write_text
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 

@@ -4,7 +4,7 @@ Each seed's line goes to the job's log and, as a short progress line, to Snakema
 (the process's original stderr), so a block of seeds is not minutes of silence.  The job's CPU
 seconds (the whole process, start-up included) go to the `cpu` log beside its benchmark file:
 Snakemake samples a job's CPU every 0.5 s for 15 s, then every 30 s, so the benchmark's cpu_time
-misses up to 30 s of a long job (arhc.reporting.job_times prefers this record).
+misses up to 30 s of a long job (arhc.report.markdown_report.job_times prefers this record).
 """
 
 import resource
@@ -12,8 +12,8 @@ import sys
 import time
 from pathlib import Path
 
-from arhc.missions import run_scenario
-from arhc.outputs import OutputSet, json_writer, npz_writer
+from arhc.sim.missions import run_scenario
+from arhc.atomic import OutputSet, json_writer, npz_writer
 
 console = sys.__stderr__
 sys.stderr = sys.stdout = open(snakemake.log.run, "w", buffering=1)

@@ -2,7 +2,7 @@
 
 import sys
 
-from arhc import aggregate
+from arhc.report import aggregate
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 

@@ -24,8 +24,8 @@ from matplotlib.figure import Figure  # noqa: E402
 from matplotlib.patches import Wedge  # noqa: E402
 from numpy.typing import NDArray  # noqa: E402
 
-from arhc.outputs import write_atomic  # noqa: E402
-from arhc.sensors import Camera  # noqa: E402
+from arhc.atomic import write_atomic  # noqa: E402
+from arhc.sim.sensors import Camera  # noqa: E402
 
 SETTING_COLORS = {
     "Short": "tab:blue",
@@ -122,7 +122,7 @@ def leg_name(result: dict[str, Any], index: int) -> str:
 
 
 def save_figure(fig: Figure, path: str | Path, dpi: int = 150) -> None:
-    """Save as PNG atomically (``arhc.outputs.write_atomic``); closes the figure."""
+    """Save as PNG atomically (``arhc.atomic.write_atomic``); closes the figure."""
     try:
         write_atomic(path, lambda f: fig.savefig(f, dpi=dpi, format="png"))
     finally:

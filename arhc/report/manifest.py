@@ -2,8 +2,8 @@
 
 This is the one list of the paper's products.  The pipeline's targets, input functions and
 wildcard constraints (``workflow/rules/*.smk``), the headings of ``report/index.md``
-(:mod:`arhc.reporting`), the captions of Snakemake's HTML report and the scenarios a table is
-built from (:mod:`arhc.aggregate`) are derived from it.  It uses the standard library only, so
+(:mod:`arhc.report.markdown_report`), the captions of Snakemake's HTML report and the scenarios a table is
+built from (:mod:`arhc.report.aggregate`) are derived from it.  It uses the standard library only, so
 the workflow imports it while parsing without loading the numerical stack.
 """
 
@@ -51,8 +51,8 @@ class Figure:
     Attributes
     ----------
     id : str
-        ``"fig<NN>"``, the stem of its PNG (and of its module in :mod:`arhc.figures` unless
-        ``kind`` is ``"cost_compute"``, which share :mod:`arhc.figures.cost_compute`).
+        ``"fig<NN>"``, the stem of its PNG (and of its module in :mod:`arhc.report.figures` unless
+        ``kind`` is ``"cost_compute"``, which share :mod:`arhc.report.figures.cost_compute`).
     kind : {"bot", "trace", "cost_compute"}
         How it is made (see :data:`FigureKind`).
     scenario : str or None

@@ -2,7 +2,7 @@
 
 The paper minimises eq. 6 with Matlab's ``fmincon`` (SQP) from an initial condition found by
 random search.  :func:`plan` does the same with one of six backends behind one interface; all
-minimise the same ``J`` (:mod:`arhc.costs`) and report it at the returned plan.
+minimise the same ``J`` (:mod:`arhc.sim.costs`) and report it at the returned plan.
 
 ``W_safe = 1e10`` as a hinge penalty breaks gradient solvers
 (docs/readings.md#safety-barrier-eqs-10-11-38-39), so for the SQP backends the barrier region is
@@ -10,7 +10,7 @@ posed as inequality constraints ``d^T A d >= r_barrier^2`` at every stage that c
 obstacle (the exact-penalty equivalent: a feasible plan has ``J_safe = 0``) with analytic
 Jacobians, and the objective handed to the optimiser is ``J_u + J_nav + J_info``.
 
-* ``"sqp"`` (default) -- SLSQP's method compiled with the cost kernel (:mod:`arhc.sqp`), the
+* ``"sqp"`` (default) -- SLSQP's method compiled with the cost kernel (:mod:`arhc.sim.sqp`), the
   counterpart of ``fmincon``: one compiled call per solve.  Not SLSQP's iterates to the bit (its
   subproblem is solved by another method), but its optimum: the same iterations and evaluations
   to a few percent on the planner's problems (tests/test_sqp.py, docs/readings.md#planner-initial-guess-and-solver).
@@ -55,8 +55,8 @@ import numba
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from arhc import sqp
-from arhc.costs import (
+from arhc.sim import sqp
+from arhc.sim.costs import (
     CostBreakdown,
     CostModel,
     PlanningProblem,
@@ -70,8 +70,8 @@ from arhc.costs import (
     linearise,
     safety_constraints,
 )
-from arhc.costs import _constrained_form_kernel  # compiled into the SQP's entry (_minimise_constrained_form)
-from arhc.dynamics import arc_step, rollout
+from arhc.sim.costs import _constrained_form_kernel  # compiled into the SQP's entry (_minimise_constrained_form)
+from arhc.sim.dynamics import arc_step, rollout
 
 BACKENDS = ("sqp", "sqp-fd", "slsqp", "slsqp-scipy", "slsqp-fd", "scp")
 #: How each SLSQP backend drives the optimiser (``_solve_slsqp``).
@@ -486,7 +486,7 @@ def _solve_slsqp(
 def _solve_sqp(
     model: CostModel, initial: NDArray[np.float64], max_iterations: int | None, tolerance: float, differences: bool
 ) -> Solve:
-    """The compiled SQP of :mod:`arhc.sqp` from ``initial`` on the problem ``_solve_slsqp`` poses."""
+    """The compiled SQP of :mod:`arhc.sim.sqp` from ``initial`` on the problem ``_solve_slsqp`` poses."""
     form, _ = _barrier_constrained_form(model, initial)
     bound = np.full(len(initial), float(model.omega_max))
     max_iterations = SLSQP_MAX_ITERATIONS if max_iterations is None else max_iterations

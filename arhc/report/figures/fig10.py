@@ -12,7 +12,7 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 from matplotlib.figure import Figure
 
-from arhc.figures.common import load_run, single
+from arhc.report.figures.common import load_run, single
 
 
 def render(traces: Sequence[str | Path], results: Sequence[str | Path]) -> Figure:

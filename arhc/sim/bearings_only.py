@@ -28,7 +28,7 @@ import numpy as np
 import pandas as pd
 from numpy.typing import ArrayLike, NDArray
 
-from arhc.information import bearing_information, eta_a, eta_d, eta_e, fim_update, initial_information
+from arhc.sim.information import bearing_information, eta_a, eta_d, eta_e, fim_update, initial_information
 
 UAV_VELOCITIES = np.array([[10.0, 0.0], [0.0, 10.0]])  # m/s, paper
 UAV_STARTS = np.zeros((2, 2))  # m, paper: both start at the origin

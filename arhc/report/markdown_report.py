@@ -23,12 +23,12 @@ from typing import Any
 
 import pandas as pd
 
-from arhc import readings as readings_module
-from arhc.aggregate import format_number
-from arhc.outputs import write_text
-from arhc.claims import FAILS, HOLDS, IDENTITY, INCONCLUSIVE, NOT_EVALUATED, RESULT
-from arhc.manifest import FIGURES, TABLES
-from arhc.tolerance import BANDED
+from arhc.report import paper_readings as readings_module
+from arhc.report.aggregate import format_number
+from arhc.atomic import write_text
+from arhc.report.claims import FAILS, HOLDS, IDENTITY, INCONCLUSIVE, NOT_EVALUATED, RESULT
+from arhc.report.manifest import FIGURES, TABLES
+from arhc.report.tolerance import BANDED
 
 PACKAGES = ("arhc", "numpy", "scipy", "pandas", "matplotlib", "numba", "cvxpy", "clarabel", "filterpy", "pyyaml", "snakemake")
 SESSION_GAP_S = 60.0  # idle time [s] that separates two Snakemake invocations in the job records
@@ -204,7 +204,7 @@ def claims_section(claims: pd.DataFrame) -> str:
         "whole interval violates it; *inconclusive*: the interval straddles the boundary, or the test rests on fewer than "
         "`claims.min_samples` seeds.  A claim holds when all its tests hold and does not hold when any does not (a claim "
         "about *some* case: when any holds, and when none does).  An *identity* is true for any data in the model (the "
-        "reason is given); its tests only check the code.  Definitions: `arhc/claims.py`.  The table gives "
+        "reason is given); its tests only check the code.  Definitions: `arhc/report/claims.py`.  The table gives "
         "the verdicts; the paper's sentence and the evidence of each claim follow it.\n"
     )
 
@@ -307,7 +307,7 @@ def _flatten(params: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
 def assumptions_section(config: Mapping[str, Any], params: Sequence[str | Path]) -> str:
     out = ["## Assumptions\n", "Choices where the paper is silent or ambiguous (config `assumptions`):\n"]
     out += [f"- {text}" for text in config.get("assumptions", [])]
-    out.append("\nEffective parameters of every scenario (`arhc.missions` defaults, overridden by config `scenarios.<name>.params` where marked):\n")
+    out.append("\nEffective parameters of every scenario (`arhc.sim.missions` defaults, overridden by config `scenarios.<name>.params` where marked):\n")
     for path in map(Path, params):
         scenario = path.parent.name
         by_setting = json.loads(path.read_text())

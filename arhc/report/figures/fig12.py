@@ -14,7 +14,7 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.patches import Circle
 
-from arhc.figures.common import camera_of, draw_ellipses, draw_fov, grid, last_index, load_run, single, snapshot_times
+from arhc.report.figures.common import camera_of, draw_ellipses, draw_fov, grid, last_index, load_run, single, snapshot_times
 
 
 def render(traces: Sequence[str | Path], results: Sequence[str | Path], snapshots: Sequence[float]) -> Figure:

@@ -21,8 +21,8 @@ from .costs import PlanningProblem, Weights, mahalanobis_shapes
 from .dynamics import arc_step
 from .information import position_information_traces
 from .planner import PlanResult, plan
-from .receding import ReplanSchedule, ScheduleOptions
-from .results import SLAM_TRACE_KEYS, LegResult
+from .schedule import ReplanSchedule, ScheduleOptions
+from arhc.run_result import SLAM_TRACE_KEYS, LegResult
 from .sensors import Camera, Imu, ImuSimulator, imu_sample
 from .slam import BearingSlam, predict_in_place, vehicle_prior_covariance
 from .world import point_clearance, seed_streams

@@ -33,8 +33,8 @@ from numpy.typing import NDArray
 
 from . import dynamics, horizon, sqp
 from .costs import step_pose
-from .receding import ReplanSchedule, ScheduleOptions
-from .results import STANDOFF_TRACE_KEYS, LegResult
+from .schedule import ReplanSchedule, ScheduleOptions
+from arhc.run_result import STANDOFF_TRACE_KEYS, LegResult
 from .parameters import FRACTION, NON_NEGATIVE, POINT, POSITIVE, Choice, Param, Real, Rule, Vector, check_value
 from .sensors import Camera
 
@@ -128,7 +128,7 @@ def inverse_square_ranges(paths: NDArray[np.float64], target_path: NDArray[np.fl
 
 
 class StandoffPlanner:
-    """Random-search initial guess + the compiled SQP (:mod:`arhc.sqp`, forward differences) on one
+    """Random-search initial guess + the compiled SQP (:mod:`arhc.sim.sqp`, forward differences) on one
     aircraft's turn rates (eqs. 41-42)."""
 
     def __init__(self, params: StandoffParams, camera: Camera):
@@ -215,7 +215,7 @@ MAX_ITERATIONS, TOLERANCE = 60, 1e-10
 
 @numba.njit(cache=True)
 def _standoff_form(pose, speed, ts, target_now, velocity, base, other, weight, sigma_sq, radius_sq, u):
-    """``(f, -, g, -)`` of one aircraft's plan ``u`` for :func:`arhc.sqp.minimise` with finite
+    """``(f, -, g, -)`` of one aircraft's plan ``u`` for :func:`arhc.sim.sqp.minimise` with finite
     differences: the information cost of :meth:`StandoffPlanner.objective` and the checkpoints
     of :meth:`StandoffPlanner.standoff_gap`, on scalars (``other``: the other aircraft's ``1/r^2``
     per stage, summed)."""

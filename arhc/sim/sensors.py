@@ -1,7 +1,7 @@
 """Sensor models: the bearing camera (paper eq. 4, Sec. V) and a small-UAV MEMS IMU.
 
 Models only: what each sensor measures and how it is corrupted.  The estimator that fuses them
-lives in ``arhc.slam``; the loop that samples them at 20 Hz / 2 Hz lives in the simulation.
+lives in ``arhc.sim.slam``; the loop that samples them at 20 Hz / 2 Hz lives in the simulation.
 
 The truth vehicle is the planar unicycle of eq. 2 flying at constant speed ``u`` and turn rate
 ``r``: its body-frame velocity is ``[u, 0]`` and its body-frame specific force is ``[0, u*r]``
@@ -16,7 +16,7 @@ import numba
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from arhc.dynamics import wrap_angle
+from arhc.sim.dynamics import wrap_angle
 
 
 def _pose_array(pose: ArrayLike) -> NDArray[np.float64]:

@@ -3,7 +3,7 @@
 A 3 x 3 grid: rows are the information ``eta`` (eqs. 29-31), its velocity and its acceleration;
 columns the D, A and E criteria.  Each panel shows UAV 1 alone and both UAVs, with open
 circles where each UAV is at its closest approach point (CAP).  :func:`write_figure4_outputs`
-computes the example (:mod:`arhc.bot`) and writes the figure and its data.
+computes the example (:mod:`arhc.sim.bearings_only`) and writes the figure and its data.
 """
 
 from __future__ import annotations
@@ -20,8 +20,8 @@ import matplotlib.pyplot as plt  # noqa: E402  (after the backend is chosen)
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from arhc.bot import CASES, CRITERIA, bot_example, case_cap_times  # noqa: E402
-from arhc.outputs import OutputSet, text_writer  # noqa: E402
+from arhc.sim.bearings_only import CASES, CRITERIA, bot_example, case_cap_times  # noqa: E402
+from arhc.atomic import OutputSet, text_writer  # noqa: E402
 
 CASE_STYLE = {
     "single": {"color": "tab:blue", "linestyle": "--", "label": "UAV 1 only"},
@@ -76,14 +76,14 @@ def plot_figure4(
     path: Path | str | IO[bytes],
     cap_times: Mapping[str, Sequence[float]] | None = None,
 ) -> None:
-    """Draw Figure 4 from the long-form frame of :func:`arhc.bot.bot_example` and save a PNG.
+    """Draw Figure 4 from the long-form frame of :func:`arhc.sim.bearings_only.bot_example` and save a PNG.
 
     Parameters
     ----------
     df : columns ``t, criterion, case, information, velocity, acceleration``.
     path : output file (or binary file object); written as PNG whatever its suffix.
     cap_times : CAP time(s) [s] per case (one per UAV in the case); ``None`` uses the
-        example's defaults (:func:`arhc.bot.case_cap_times`).
+        example's defaults (:func:`arhc.sim.bearings_only.case_cap_times`).
     """
     missing = {"t", "criterion", "case", "information", "velocity", "acceleration"} - set(df.columns)
     if missing:
@@ -150,7 +150,7 @@ def plot_figure4(
 def write_figure4_outputs(csv_path: Path | str, png_path: Path | str) -> None:
     """Compute the default BOT example and write its data (CSV) and Figure 4 (PNG), together.
 
-    Both paths are checked before the example is computed (``arhc.outputs.OutputSet``); on any
+    Both paths are checked before the example is computed (``arhc.atomic.OutputSet``); on any
     failure neither file is written.
     """
     outputs = OutputSet({"csv": Path(csv_path), "png": Path(png_path)})

@@ -1,6 +1,6 @@
 """Results of many runs -> tidy frames -> the paper's Tables 1-6 beside its values (Sec. V).
 
-One result JSON per ``(scenario, setting, seed)`` (the contract of ``arhc.missions.run_scenario``)
+One result JSON per ``(scenario, setting, seed)`` (the contract of ``arhc.sim.missions.run_scenario``)
 becomes one row per run and leg (:func:`legs_frame`).  The tables are long frames of *cells*,
 one row per ``(table, row, column)``: the regenerated ``value`` (the mean over seeds, a ratio of
 means, or an input parameter), its median, standard deviation and percentile-bootstrap
@@ -22,10 +22,10 @@ import pandas as pd
 import yaml
 from numpy.typing import ArrayLike, NDArray
 
-from arhc.bounds import there_and_back_bounds
-from arhc.manifest import TABLES
-from arhc.outputs import write_text
-from arhc.results import is_timing
+from arhc.report.cost_bounds import there_and_back_bounds
+from arhc.report.manifest import TABLES
+from arhc.atomic import write_text
+from arhc.run_result import is_timing
 
 #: Top-level result keys that are not per-run numbers.
 RUN_META = ("scenario", "setting", "seed", "params", "legs", "versions")
@@ -198,7 +198,7 @@ def _cell(table: str, row: str, column: str, statistic: str, paper: float, value
 
 
 def _bounded(cell: dict[str, Any], bound: float) -> dict[str, Any]:
-    """``cell`` with the physical lower bound of its value (``arhc.bounds``)."""
+    """``cell`` with the physical lower bound of its value (``arhc.report.cost_bounds``)."""
     return {**cell, "lower_bound": bound}
 
 
@@ -319,7 +319,7 @@ def build_table(
     paper: str | Path | Mapping[str, Any],
     bootstrap: Bootstrap,
 ) -> pd.DataFrame:
-    """Cells of one of Tables 1-6 from the aggregates of its scenarios (``arhc.manifest``), by name."""
+    """Cells of one of Tables 1-6 from the aggregates of its scenarios (``arhc.report.manifest``), by name."""
     if table not in _BUILDERS:
         raise ValueError(f"unknown table {table!r}; choose one of {sorted(_BUILDERS)}")
     reference = _paper_table(paper, table)

@@ -13,7 +13,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
 
-from arhc.figures.common import SETTING_COLORS, load_run
+from arhc.report.figures.common import SETTING_COLORS, load_run
 
 
 def target_track(arrays: dict[str, np.ndarray]) -> np.ndarray:

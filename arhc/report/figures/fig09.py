@@ -11,7 +11,7 @@ from pathlib import Path
 
 from matplotlib.figure import Figure
 
-from arhc.figures.common import draw_forest_panel, grid, label_panels, load_run, single, snapshot_times
+from arhc.report.figures.common import draw_forest_panel, grid, label_panels, load_run, single, snapshot_times
 
 
 def render(traces: Sequence[str | Path], results: Sequence[str | Path], snapshots: Sequence[float]) -> Figure:

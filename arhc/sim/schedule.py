@@ -4,7 +4,7 @@ A plan of ``N`` stages of ``ts`` seconds is made with the planning horizon of eq
 ``T_c = f T_plan`` seconds are executed at the simulation rate ``dt``, then the planner runs
 again.  A trigger (a new landmark, the target coming into view: Sec. IV) re-plans at once with
 the short horizon.  The next plan is warm-started with the unexecuted tail of the previous one.
-The SLAM missions (``simulation``) and the standoff mission (``standoff``) both fly by one
+The SLAM missions (``simulation``) and the standoff mission (``standoff_tracking``) both fly by one
 :class:`ReplanSchedule`; it also keeps the horizon log and the planner counts of a leg.
 
 Where Sec. IV-V leave the schedule open, :class:`ScheduleOptions` holds the reading
@@ -39,7 +39,7 @@ class ScheduleOptions:
     """The reading of the re-plan schedule (docs/readings.md#re-plan-schedule); see the tuples above.
 
     ``control_rounding`` is one of ``horizon.CONTROL_ROUNDING``.  The defaults are the schedule
-    the SLAM missions fly by default (``arhc.missions``): re-plans only at the planner's samples.
+    the SLAM missions fly by default (``arhc.sim.missions``): re-plans only at the planner's samples.
     """
 
     control_rounding: str = "stage-nearest"

@@ -6,7 +6,7 @@ default reading) and alternatives, each a parameter override of the scenarios it
 (``readings`` in config/config.yaml).  An alternative runs on fewer seeds than the main grid,
 paired seed by seed with it, so its effect is judged on the same forests and noise:
 
-* every claim (:mod:`arhc.claims`) is evaluated twice on those seeds, on the main grid's data
+* every claim (:mod:`arhc.report.claims`) is evaluated twice on those seeds, on the main grid's data
   (the default reading) and with the alternative's data in place of its scenarios' data;
 * every deviating cell of Tables 2, 4 and 6 (``deviates`` in config/tolerances.yaml) is judged
   by the principle it fails, under the default and under the alternative.
@@ -25,10 +25,10 @@ from typing import Any
 
 import pandas as pd
 
-from arhc import agreement, claims
-from arhc.aggregate import _BUILDERS, COMPUTE_MEASURES, Bootstrap, _paper_table, format_interval, format_number
-from arhc.manifest import TABLES
-from arhc.tolerance import Tolerance, cell_name
+from arhc.report import agreement, claims
+from arhc.report.aggregate import _BUILDERS, COMPUTE_MEASURES, Bootstrap, _paper_table, format_interval, format_number
+from arhc.report.manifest import TABLES
+from arhc.report.tolerance import Tolerance, cell_name
 
 #: Tables whose deviating cells are judged under each reading.
 JUDGED_TABLES = ("table2", "table4", "table6")
@@ -112,7 +112,7 @@ def judge_cells(cells: pd.DataFrame, tolerances: Mapping[str, Tolerance]) -> pd.
     """Each deviating cell judged by the principle it fails (the paper's mean is over 100 runs),
     Table 2's compute ratios to Short (``section`` "compute", unjudged: Long on every measure,
     each adaptive setting in stage-evaluations) and the cells of the agreement score
-    (``section`` "scored", ``arhc.agreement``)."""
+    (``section`` "scored", ``arhc.report.agreement``)."""
     rows = []
     scored = set(map(tuple, agreement.scored_cells(cells)[["table", "row", "column"]].to_numpy().tolist()))
     for cell in cells.to_dict("records"):
@@ -231,7 +231,7 @@ def markdown(
     out = ["# Readings: what the paper leaves unstated", "",
            "Each quantity below is not stated in the paper.  The main grid uses its default; every alternative "
            "ran on the seeds shown, paired seed by seed with the main grid, and each verdict is computed on those "
-           "same seeds for both (paired bootstrap CIs, arhc/readings.py).  A claim is *robust* when no "
+           "same seeds for both (paired bootstrap CIs, arhc/report/paper_readings.py).  A claim is *robust* when no "
            "alternative changes its verdict.", ""]
     for quantity, spec in section["quantities"].items():
         mine = [r for r in readings.values() if r.quantity == quantity]
@@ -321,7 +321,7 @@ def markdown(
 
 
 def agreement_scores(cells: pd.DataFrame, names: Iterable[str]) -> pd.DataFrame:
-    """The agreement score with the paper (``arhc.agreement``) of the full grid and of every reading
+    """The agreement score with the paper (``arhc.report.agreement``) of the full grid and of every reading
     whose cells cover Tables 2, 4 and 6, beside the default's on the same seeds.
 
     One row per (``reading``, ``label``): ``label`` is the reading's name, or ``default`` for the

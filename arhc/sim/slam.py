@@ -73,8 +73,8 @@ import numba
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from arhc.dynamics import wrap_angle
-from arhc.sensors import Camera, Imu
+from arhc.sim.dynamics import wrap_angle
+from arhc.sim.sensors import Camera, Imu
 
 VEHICLE_STATES = ("x", "y", "psi", "u", "v", "b_ax", "b_ay", "b_g")
 N_VEHICLE = len(VEHICLE_STATES)

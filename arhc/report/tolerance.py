@@ -35,9 +35,9 @@ from typing import Any
 import pandas as pd
 import yaml
 
-from arhc.aggregate import DERIVED_COLUMNS, read_frame
-from arhc.outputs import write_text
-from arhc.results import differences, load_run
+from arhc.report.aggregate import DERIVED_COLUMNS, read_frame
+from arhc.atomic import write_text
+from arhc.run_result import differences, load_run
 
 KINDS = ("exact", "mc_error", "single_run", "relative", "absolute", "factor", "not_compared", "deviates")
 #: Kinds judged by their regression band instead of the paper, and the kinds whose `cells` is a
@@ -53,7 +53,7 @@ TIMING_BAND_FACTOR = 1.5
 @dataclass(frozen=True)
 class Tolerance:
     """How one cell is judged; a ``deviates`` cell keeps the ``principle`` it fails (``kind``,
-    ``tol``), so a reading of the paper (``arhc.readings``) can be judged by it."""
+    ``tol``), so a reading of the paper (``arhc.report.paper_readings``) can be judged by it."""
 
     kind: str
     tol: float
@@ -70,7 +70,7 @@ class Tolerance:
             return False
         if self.kind in BANDED:
             if band is None:
-                raise ValueError(f"{self.kind} cell without a regression band (run `python -m arhc.tolerance bands`)")
+                raise ValueError(f"{self.kind} cell without a regression band (run `python -m arhc.report.tolerance bands`)")
             return band[0] <= ours <= band[1]
         if self.kind == "exact":
             return abs(ours - paper) <= EXACT_RTOL * max(abs(paper), 1.0)
@@ -271,10 +271,10 @@ def check_message(failures: list[str]) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """``python -m arhc.tolerance bands``: write the regression bands of a committed full run."""
+    """``python -m arhc.report.tolerance bands``: write the regression bands of a committed full run."""
     import argparse
 
-    parser = argparse.ArgumentParser(prog="python -m arhc.tolerance", description=main.__doc__)
+    parser = argparse.ArgumentParser(prog="python -m arhc.report.tolerance", description=main.__doc__)
     parser.add_argument("command", choices=["bands"])
     parser.add_argument("--tables", nargs="+", default=[f"report/tables/table{n}.csv" for n in range(1, 7)])
     parser.add_argument("--paper", default="config/paper_values.yaml")
@@ -286,7 +286,7 @@ def main(argv: list[str] | None = None) -> int:
         "# (kinds not_compared / deviates in config/tolerances.yaml), from the committed full run:\n"
         "# the 95 % CI of the mean, or value / 1.5 .. value x 1.5 for CPU-time cells.  A change that\n"
         "# moves such a cell fails `snakemake check` and tests/test_report_tables.py; regenerate\n"
-        "# this file (`python -m arhc.tolerance bands`) only in the commit that regenerates the report.\n"
+        "# this file (`python -m arhc.report.tolerance bands`) only in the commit that regenerates the report.\n"
     )
     bands = regression_bands(args.tables, args.paper, args.tolerances)
     write_text(args.out, header + yaml.safe_dump({"bands": bands}, sort_keys=True))

@@ -439,7 +439,7 @@ def _rollout_with_jacobian(pose, u, speed, ts):
 @numba.njit(cache=True)
 def step_pose(x, y, psi, u_k, speed, ts):
     """One stage of eq. 2 on scalars (the operations of :func:`_rollout_with_jacobian`), for the
-    compiled kernels of both planners (this module's and :mod:`arhc.standoff`'s)."""
+    compiled kernels of both planners (this module's and :mod:`arhc.sim.standoff_tracking`'s)."""
     phi = 0.5 * u_k * ts
     chord = speed * ts * _sinc_with_derivative(phi)[0]
     return x + chord * np.cos(psi + phi), y + chord * np.sin(psi + phi), psi + 2.0 * phi

@@ -39,10 +39,10 @@ import pandas as pd
 import yaml
 from numpy.typing import NDArray
 
-from arhc.aggregate import Bootstrap, format_number
-from arhc.dynamics import wrap_angle
-from arhc.results import load_run, load_trace
-from arhc.sensors import Camera
+from arhc.report.aggregate import Bootstrap, format_number
+from arhc.sim.dynamics import wrap_angle
+from arhc.run_result import load_run, load_trace
+from arhc.sim.sensors import Camera
 
 HOLDS, FAILS, INCONCLUSIVE, NOT_EVALUATED = "holds", "does not hold", "inconclusive", "not evaluated"
 IDENTITY = "identity"  # the verdict of a claim that is an identity of the model (not a result)
@@ -77,7 +77,7 @@ class TracedRun:
 
 
 def load_traced_runs(traces: Iterable[tuple[str | Path, str | Path]]) -> list[TracedRun]:
-    """Traced runs from ``(trace.npz, result.json)`` pairs, each file checked (``arhc.results``)."""
+    """Traced runs from ``(trace.npz, result.json)`` pairs, each file checked (``arhc.run_result``)."""
     runs = []
     for npz, result_json in traces:
         result = load_run(result_json)
@@ -105,12 +105,12 @@ class Evidence:
     ) -> Evidence:
         """From legs CSVs, the paper values, Figure 4's CSV and ``(trace.npz, result.json)`` pairs.
 
-        The CAP times of Figure 4 come from the example's geometry (``arhc.bot.case_cap_times``).
+        The CAP times of Figure 4 come from the example's geometry (``arhc.sim.bearings_only.case_cap_times``).
         """
         frames = [pd.read_csv(path) for path in legs]
         fig04_frame = cap_times = None
         if fig04 is not None:
-            from arhc.bot import case_cap_times
+            from arhc.sim.bearings_only import case_cap_times
 
             fig04_frame, cap_times = pd.read_csv(fig04), case_cap_times()
         return cls(
@@ -462,7 +462,7 @@ def total_turn_rad(run: TracedRun) -> float:
 def _sightings(run: TracedRun) -> NDArray[np.bool_]:
     """Standoff trace: whether each aircraft's camera sees the target, ``(epochs, aircraft)``.
 
-    Recomputed from the recorded poses with the run's camera (``arhc.standoff`` builds it as
+    Recomputed from the recorded poses with the run's camera (``arhc.sim.standoff_tracking`` builds it as
     ``Camera(max_range=camera_range)``), so it is the visibility the simulation used.
     """
     camera, i = Camera(max_range=float(run.params["camera_range"])), _epochs(run)

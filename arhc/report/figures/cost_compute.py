@@ -8,7 +8,7 @@ are timing (they move with the machine and its load) and stay in the tables.
 One panel per leg (outbound, return), one colour and marker shape per horizon setting: a filled
 marker at the mean over seeds with the 95 % bootstrap confidence interval of the mean on both
 axes, an open marker at the median.  The intervals of the mean, not the spread of the runs, are
-what separates the settings.  The figures differ by scenario and title only (``arhc.manifest``).
+what separates the settings.  The figures differ by scenario and title only (``arhc.report.manifest``).
 """
 
 from __future__ import annotations
@@ -20,8 +20,8 @@ import pandas as pd
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
-from arhc.aggregate import Bootstrap
-from arhc.figures.common import SETTING_COLORS
+from arhc.report.aggregate import Bootstrap
+from arhc.report.figures.common import SETTING_COLORS
 
 LEG_TITLES = {"there": "outbound", "back": "return"}
 SETTING_MARKERS = {"Short": "o", "Long": "s", "Adapt0": "^", "Adapt1": "v", "Adapt2": "D", "Adapt3": "P"}

@@ -15,15 +15,16 @@ from typing import Any, Callable
 import numpy as np
 from threadpoolctl import threadpool_limits
 
-from . import __version__, horizon, parameters, receding
+from arhc import __version__
+from . import horizon, parameters, schedule
 from .costs import Weights
 from .parameters import ANY_REAL, NON_NEGATIVE, POINT, POSITIVE, Choice, Count, Interval, Param, Spec
 from .planner import BACKENDS, warm_up
 from .sensors import Camera
-from .receding import ScheduleOptions
+from .schedule import ScheduleOptions
 from .simulation import ClosedLoop, Leg, LoopConfig, GroundTruth
-from . import standoff as standoff_mission
-from .standoff import STANDOFF_HORIZON, STANDOFF_PARAMS, StandoffParams, run_standoff
+from . import standoff_tracking as standoff_mission
+from .standoff_tracking import STANDOFF_HORIZON, STANDOFF_PARAMS, StandoffParams, run_standoff
 from .world import make_forest, seed_streams
 
 NAV_SETTINGS = tuple(horizon.TABLE2)
@@ -42,15 +43,15 @@ _SCHEDULE: dict[str, Param] = {
     # T_c counted in 20 Hz steps, or in whole 0.5 s planner stages (nearest / up, at least one)
     "control_horizon_rounding": Param("stage-nearest", Choice(horizon.CONTROL_ROUNDING)),
     # a trigger re-plan starts a new control horizon, or keeps the running one
-    "trigger_clock": Param("restart", Choice(receding.TRIGGER_CLOCK)),
+    "trigger_clock": Param("restart", Choice(schedule.TRIGGER_CLOCK)),
     # Short and Long re-plan on a trigger too, or only at the end of their control horizon
-    "fixed_horizon_triggers": Param("replan", Choice(receding.FIXED_TRIGGERS)),
+    "fixed_horizon_triggers": Param("replan", Choice(schedule.FIXED_TRIGGERS)),
     # a never-seen landmark triggers (Sec. IV), or any landmark entering the view
-    "replan_trigger": Param("new-landmark", Choice(receding.TRIGGERS)),
+    "replan_trigger": Param("new-landmark", Choice(schedule.TRIGGERS)),
     # eq. 35's uncertainty rate averaged over the landmarks in view, or over every mapped one
-    "uncertainty_rate_landmarks": Param("in-view", Choice(receding.RATE_LANDMARKS)),
+    "uncertainty_rate_landmarks": Param("in-view", Choice(schedule.RATE_LANDMARKS)),
     # eq. 34 as read (docs/readings.md#adaptive-horizon-eq-34-table-2), or exactly as printed
-    "eq34_form": Param("as-read", Choice(receding.EQ34_FORMS)),
+    "eq34_form": Param("as-read", Choice(schedule.EQ34_FORMS)),
 }
 
 #: Shared parameters of the forest missions.  Values marked "assumed" are not in the paper.
@@ -71,7 +72,7 @@ _FOREST: dict[str, Param] = {
     # ("structured"); "random" is the plain random search of the paper's text
     "initial_search": Param("structured", Choice(("structured", "random"))),
     # assumed: range prior of a tree at first sight (the paper does not say how landmarks are
-    # initialised): from the detection geometry (arhc.slam), or N(first_sight_range_m, first_sight_sigma_m^2)
+    # initialised): from the detection geometry (arhc.sim.slam), or N(first_sight_range_m, first_sight_sigma_m^2)
     "first_sight_prior": Param("detection-geometry", Choice(("detection-geometry", "gaussian"))),
     "first_sight_range_m": Param(42.5, POSITIVE),  # gaussian only
     "first_sight_sigma_m": Param(5.0, POSITIVE),  # gaussian only
@@ -266,7 +267,7 @@ def closed_loop(build: Callable[..., tuple[LoopConfig, GroundTruth]], metrics: M
 
 
 def standoff(p: dict[str, Any], setting: str, rngs: dict[str, np.random.Generator], record: bool):
-    """The simulation of the cooperative standoff mission (no SLAM: ``arhc.standoff``)."""
+    """The simulation of the cooperative standoff mission (no SLAM: ``arhc.sim.standoff_tracking``)."""
     standoff_mission.warm_up()  # its compiled plan kernels: loaded before any re-plan is timed
     metrics, trace = run_standoff(StandoffParams(**p), rngs["planner"], record=record)
     return {"params": {**p, "horizon": asdict(STANDOFF_HORIZON)}, **metrics}, trace
