@@ -21,6 +21,13 @@ min_version("9.0")
 configfile: os.path.join(workflow.basedir, "config/config.yaml")
 
 
+# The closest reading found by `snakemake closest_reading` (docs/readings.md#the-closest-reading):
+# a `readings` quantity of its own, run beside the others, once the search has written it.
+if os.path.exists(os.path.join(workflow.basedir, "config/closest_reading.yaml")):
+
+    configfile: os.path.join(workflow.basedir, "config/closest_reading.yaml")
+
+
 validate(config, "workflow/schemas/config.schema.yaml")
 
 # Jobs already fill the cores: one BLAS/OpenMP/numba thread each (docs/design.md#seed-blocks-code-inputs-and-threads),

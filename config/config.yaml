@@ -171,6 +171,23 @@ readings:
         standoff-speed-30:  {speed: 30.0}
         standoff-radius-80: {standoff_radius: 80.0}
 
+# The closest reading (docs/readings.md#the-closest-reading): `snakemake closest_reading`, not part
+# of the default run, searches combinations of the readings above by coordinate descent from the
+# default for the best agreement score with the paper's Tables 2, 4 and 6, on `search_seeds`, and
+# writes report/data/closest_reading.csv (every combination scored) and config/closest_reading.yaml
+# (the best, as the reading `closest`), which the default run then simulates on `seeds`.  It is a
+# finding about what the paper probably did, never a default.
+closest:
+  search_seeds: {first: 0, count: 3}
+  seeds: {first: 0, count: 10}
+  max_sweeps: 3
+  scenarios: [nav-fixed, nav-mahalanobis, nav-info, intercept]
+  quantities:   # in search order; each value a reading above, `default` first
+    schedule: [default, tc-steps, tc-stage-up, trigger-keeps-clock, fixed-no-trigger, trigger-enters-view, rate-over-mapped, eq34-as-printed]
+    gradients: [default, gradients-fd]
+    initial-guess-search: [default, search-random]
+    first-sight-range-prior: [default, range-gauss3, range-gauss5, range-gauss10]
+
 # Runs re-simulated with a trace (.npz) for the snapshot and time-series figures and the
 # trace-based claims.  Only these runs write traces (a trace of a 100 s run is ~1 MB).
 traces:

@@ -29,7 +29,20 @@ def test_alternatives_are_named_readings_with_their_quantity_and_seeds() -> None
     assert list(found) == ["wide", "none", "fast"]
     assert found["wide"].quantity == "prior" and found["wide"].seeds == (0, 1, 2, 3)
     assert found["fast"].seeds == (0, 1)  # the quantity's own seeds
-    assert paper_readings.reading_params({"duration_s": 13.0, "speed": 20.0}, found["fast"]) == {"duration_s": 13.0, "speed": 30.0}
+    assert paper_readings.reading_params({"duration_s": 13.0, "speed": 20.0}, found["fast"], "standoff") == {"duration_s": 13.0, "speed": 30.0}
+
+
+def test_overrides_per_scenario() -> None:
+    section = {"seeds": {"first": 0, "count": 2}, "quantities": {"closest": {
+        "default": "d", "why": "w", "scenarios": ["nav-fixed", "intercept"],
+        "alternatives": {"closest": {"per_scenario": {"nav-fixed": {"backend": "sqp-fd", "initial_search": "random"},
+                                                      "intercept": {"backend": "sqp-fd"}}}}}}}
+    closest = paper_readings.readings_of(section)["closest"]
+    assert paper_readings.reading_params({"n_trees": 50}, closest, "nav-fixed") == {"n_trees": 50, "backend": "sqp-fd", "initial_search": "random"}
+    assert paper_readings.reading_params({}, closest, "intercept") == {"backend": "sqp-fd"}
+    wrong = paper_readings.Reading("x", "q", ("nav-fixed", "nav-info"), {"per_scenario": {"nav-fixed": {}}}, (0,))
+    with pytest.raises(ValueError, match="per_scenario"):
+        paper_readings.reading_params({}, wrong, "nav-info")
 
 
 def test_a_reading_name_used_twice_is_an_error() -> None:

@@ -61,8 +61,20 @@ def readings_of(section: Mapping[str, Any]) -> dict[str, Reading]:
     return out
 
 
-def reading_params(scenario_params: Mapping[str, Any], reading: Reading) -> dict[str, Any]:
-    """Overrides of one scenario under ``reading``: the scenario's own, then the reading's."""
+#: Key of an alternative whose overrides differ by scenario (``{per_scenario: {scenario: overrides}}``,
+#: e.g. the closest reading, whose first-sight prior is no parameter of the intercept).
+PER_SCENARIO = "per_scenario"
+
+
+def reading_params(scenario_params: Mapping[str, Any], reading: Reading, scenario: str) -> dict[str, Any]:
+    """Overrides of ``scenario`` under ``reading``: the scenario's own, then the reading's (its
+    overrides for this scenario when they differ by scenario)."""
+    if PER_SCENARIO in reading.params:
+        by_scenario = reading.params[PER_SCENARIO]
+        if set(by_scenario) != set(reading.scenarios):
+            raise ValueError(f"reading {reading.name!r}: {PER_SCENARIO} names {sorted(by_scenario)}, "
+                             f"its scenarios are {sorted(reading.scenarios)}")
+        return {**scenario_params, **by_scenario[scenario]}
     return {**scenario_params, **reading.params}
 
 
@@ -237,7 +249,10 @@ def markdown(
         mine = [r for r in readings.values() if r.quantity == quantity]
         out += [f"## {quantity}", "", f"- default: {spec['default']}", f"- why these alternatives: {' '.join(spec['why'].split())}",
                 f"- scenarios: {', '.join(spec['scenarios'])}; seeds {mine[0].seeds[0]}-{mine[0].seeds[-1]} ({len(mine[0].seeds)})", ""]
-        out += [f"  - `{r.name}`: " + ", ".join(f"{k} = {v}" for k, v in r.params.items()) for r in mine]
+        for r in mine:
+            by_scenario = r.params.get(PER_SCENARIO, {"": r.params})
+            out += [f"  - `{r.name}`{f' in {scenario}' if scenario else ''}: " + (", ".join(f"{k} = {v}" for k, v in params.items()) or "the default")
+                    for scenario, params in by_scenario.items()]
         out.append("")
 
     robust = robustness(verdicts, readings).set_index("claim")

@@ -337,7 +337,7 @@ def reading_job(scenario):
         "scenario": scenario,
         "settings": settings_of(scenario),
         "overrides": lambda wildcards: readings_module.reading_params(
-            config["scenarios"][scenario]["params"], READINGS[wildcards.reading]
+            config["scenarios"][scenario]["params"], READINGS[wildcards.reading], scenario
         ),
         "seeds": lambda wildcards: READING_BLOCKS.seeds(wildcards.block),
     }
@@ -378,7 +378,8 @@ def _check_readings():
                 )
             try:
                 resolve_params(
-                    scenario, readings_module.reading_params(config["scenarios"][scenario]["params"], reading)
+                    scenario,
+                    readings_module.reading_params(config["scenarios"][scenario]["params"], reading, scenario),
                 )
             except ValueError as error:
                 raise ValueError(f"{where}.alternatives.{name}: {error}") from None

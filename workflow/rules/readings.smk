@@ -160,3 +160,25 @@ rule readings:
     """Target: every reading and its report section."""
     input:
         READING_PRODUCTS,
+
+
+rule closest_reading:
+    """Target, not part of the default run: the search for the combination of readings closest to the
+    paper's Tables 2, 4 and 6 (config `closest`, docs/readings.md#the-closest-reading).  Writes every
+    scored combination and the best one, which the Snakefile merges into the config as the reading
+    `closest` (commit both files)."""
+    input:
+        code=SIMULATION_CODE + code("report/closest", "report/agreement", "report/paper_readings", "report/aggregate"),
+        paper=repo(config["paper_values"]),
+    output:
+        log="report/data/closest_reading.csv",
+        config="config/closest_reading.yaml",
+    log:
+        "logs/closest_reading.log",
+    benchmark:
+        "results/benchmarks/closest_reading.tsv"
+    threads: 2
+    conda:
+        CONDA_ENV
+    script:
+        "../scripts/closest_reading.py"

@@ -131,6 +131,31 @@ properties:
               description: reading name (the `reading` wildcard) -> parameter overrides, checked by arhc
               propertyNames: {pattern: "^[a-z][a-z0-9-]*$"}
               additionalProperties: {type: object, minProperties: 1}
+  closest:
+    type: object
+    additionalProperties: false
+    required: [search_seeds, seeds, max_sweeps, scenarios, quantities]
+    description: >-
+      the search for the combination of readings closest to the paper's Tables 2, 4 and 6
+      (`snakemake closest_reading`, not part of the default run; docs/readings.md#the-closest-reading)
+    properties:
+      search_seeds: {$ref: "#/$defs/seeds"}
+      seeds: {$ref: "#/$defs/seeds"}
+      max_sweeps: {type: integer, minimum: 1, maximum: 10}
+      scenarios:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {enum: [nav-fixed, nav-mahalanobis, nav-info, exploration, intercept, standoff]}
+      quantities:
+        type: object
+        minProperties: 1
+        description: quantity -> its values in search order, `default` first, then names of readings
+        additionalProperties:
+          type: array
+          minItems: 2
+          uniqueItems: true
+          items: {type: string, pattern: "^[a-z][a-z0-9-]*$"}
   traces:
     type: object
     additionalProperties: false
