@@ -72,7 +72,7 @@ rule reading_claims:
         tolerances=repo(config["tolerances"]),
         traces=[path for scenario in SCENARIOS for path in trace_files(scenario, KEPT_TRACE)],
         trace_results=[path for scenario in SCENARIOS for path in trace_files(scenario, KEPT_TRACE_RESULT)],
-        code=code("report/paper_readings", "report/claims", "report/aggregate", "report/tolerance"),
+        code=code("report/paper_readings", "report/agreement", "report/claims", "report/aggregate", "report/tolerance"),
     output:
         verdicts="results/readings/{reading}/verdicts.csv",
         cells="results/readings/{reading}/cells.csv",
@@ -100,7 +100,7 @@ rule readings_report:
         tables=expand("report/tables/{table}.csv", table=[t for t in readings_module.JUDGED_TABLES if t in TABLES]),
         tolerances=repo(config["tolerances"]),
         paper=repo(config["paper_values"]),
-        code=code("report/paper_readings", "report/markdown_report"),
+        code=code("report/paper_readings", "report/agreement", "report/markdown_report"),
     output:
         md="results/readings/report/readings.md",
         verdicts="results/readings/report/verdicts.csv",
