@@ -139,3 +139,20 @@ def test_verdicts_on_the_same_seeds_come_from_the_claims_code() -> None:
     out = paper_readings.compare_claims(empty, empty, Bootstrap(resamples=200), thresholds)
     assert len(out) == len(claims.CLAIMS)
     assert set(out.loc[out["kind"] == claims.RESULT, "reading"]) == {claims.NOT_EVALUATED}
+
+
+def test_index_shows_the_closest_readings_score_beside_the_default() -> None:
+    from arhc.report import markdown_report
+
+    def cells(reading, paired_with, factor):
+        rows = [("table2.Short.cost_there", 100.0), ("table4.Long.with_info_back", 50.0), ("table6.Case1.cap_m", 2.0)]
+        return pd.DataFrame([{"cell": c, "section": "scored", "value": v * factor, "paper": v, "n": 10, "reading": reading,
+                              "paired_with": paired_with} for c, v in rows])
+    frame = pd.concat([cells("full", "", math.exp(0.5)), cells("closest", "closest", math.exp(0.2)),
+                       cells("default", "closest", math.exp(0.4))], ignore_index=True)
+    closest = paper_readings.Reading("closest", "closest-reading", ("nav-fixed", "intercept"),
+                                     {"per_scenario": {"nav-fixed": {"backend": "sqp-fd"}, "intercept": {"backend": "sqp-fd"}}}, (0, 1))
+    verdicts = pd.DataFrame([{"claim": "a", "reading_name": "closest", "default": "holds", "reading": "does not hold"}])
+    text = markdown_report.closest_markdown(frame, verdicts, {"closest": closest})
+    assert "main grid scores 0.500" in text and "scores 0.200 on its 2 seeds against 0.400" in text
+    assert "backend = sqp-fd" in text and "changes 1 claim verdicts" in text

@@ -355,15 +355,40 @@ def environment_section(config: Mapping[str, Any], benchmarks: Iterable[str | Pa
     return "\n".join(out)
 
 
-def readings_section(verdicts: pd.DataFrame, claims: pd.DataFrame, config: Mapping[str, Any]) -> str:
-    """The verdicts once more, under every reading of what the paper leaves unstated (readings.md)."""
+def readings_section(
+    verdicts: pd.DataFrame, claims: pd.DataFrame, config: Mapping[str, Any], reading_cells: pd.DataFrame | None = None
+) -> str:
+    """The verdicts once more, under every reading of what the paper leaves unstated (readings.md),
+    and the agreement score of the main grid and of the closest reading (``reading_cells``)."""
     found = readings_module.readings_of(config["readings"])
     return (
         "## Readings of what the paper leaves unstated\n\n"
         f"{len(found)} alternatives of {len(config['readings']['quantities'])} unstated quantities, each on its own seeds "
         "paired with the main grid: every claim's verdict under each, and the deviating cells, in "
         "[readings.md](readings.md).\n\n" + readings_module.judged_once_more_markdown(claims, verdicts, found) + "\n"
+        + ("" if reading_cells is None else closest_markdown(reading_cells, verdicts, found))
     )
+
+
+def closest_markdown(cells: pd.DataFrame, verdicts: pd.DataFrame, found: Mapping[str, Any]) -> str:
+    """The agreement score of the main grid and, beside it, of the closest reading and the default on its seeds."""
+    scores = readings_module.agreement_scores(cells, list(found))
+    if scores.empty:
+        return ""
+    by = scores.set_index(["reading", "label"])["score"]
+    out = ["\n**Agreement with the paper** (one score fixed before any search: the RMS of ln(ours / paper) over the "
+           "compared cells of Tables 2, 4 and 6, each table weighted equally; docs/readings.md#the-closest-reading): "
+           f"the main grid scores {by[('full', 'full')]:.3f}."]
+    name = "closest"
+    if (name, name) in by.index:
+        changed = verdicts[(verdicts["reading_name"] == name) & (verdicts["default"] != verdicts["reading"])]
+        overrides = {k: v for params in found[name].params.get("per_scenario", {}).values() for k, v in params.items()}
+        combination = ", ".join(f"{k} = {v}" for k, v in overrides.items()) or "none"
+        out.append(f"The closest reading found by the search (`snakemake closest_reading`; overrides {combination}) scores {by[(name, name)]:.3f} on its {len(found[name].seeds)} seeds against "
+                   f"{by[(name, 'default')]:.3f} for the default on the same seeds, and changes {len(changed)} claim "
+                   "verdicts (its column in readings.md).  It is a finding about what the paper probably did, not a "
+                   "default.")
+    return " ".join(out) + "\n"
 
 
 def write_index(
@@ -379,8 +404,10 @@ def write_index(
     config: Mapping[str, Any],
     benchmarks: Iterable[str | Path],
     readings: str | Path | None = None,
+    reading_cells: str | Path | None = None,
 ) -> None:
-    """Write the report's ``index.md`` (atomically); ``readings`` is the readings' verdicts CSV."""
+    """Write the report's ``index.md`` (atomically); ``readings`` is the readings' verdicts CSV,
+    ``reading_cells`` their cells (for the agreement scores)."""
     out = Path(out)
     generated = dt.datetime.now(dt.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     parts = [
@@ -390,7 +417,8 @@ def write_index(
         "(`snakemake --profile workflow/profiles/default`); every number below is computed from "
         "the simulation results in `results/`.\n",
         claims_section(pd.read_csv(claims)),
-        *([readings_section(pd.read_csv(readings), pd.read_csv(claims), config)] if readings is not None else []),
+        *([readings_section(pd.read_csv(readings), pd.read_csv(claims), config,
+                            pd.read_csv(reading_cells) if reading_cells is not None else None)] if readings is not None else []),
         tolerance_section(pd.read_csv(cells), pd.read_csv(reruns)),
         tables_section(tables),
         figures_section(figures, out.parent),

@@ -13,7 +13,8 @@ rule report_index:
         cells="report/data/compare/cells.csv",
         reruns="report/data/compare/reruns.csv",
         readings="report/data/readings/verdicts.csv",
-        code=code("report/markdown_report", "report/manifest", "report/paper_readings"),
+        reading_cells="report/data/readings/cells.csv",
+        code=code("report/markdown_report", "report/manifest", "report/paper_readings", "report/agreement"),
     output:
         "report/index.md",
     log:

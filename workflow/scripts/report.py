@@ -18,4 +18,5 @@ markdown_report.write_index(
     config=snakemake.params.config,
     benchmarks=snakemake.params.benchmarks,
     readings=snakemake.input.readings,
+    reading_cells=snakemake.input.reading_cells,
 )
