@@ -68,7 +68,8 @@ def test_write_index_has_every_section(tmp_path) -> None:
     for heading in ("# Reproduction report: test", "## Claims of the paper", "## Comparison with the paper's tables", "## Tables 1-6",
                     "## Figures 4-13", "## Runs per scenario", "## Assumptions", "## Run"):
         assert heading in text
-    assert "**1 cells fail**" in " ".join(text.split()) and "table2.Short.a" in text
+    assert "1 compared with it within their tolerance (relative 1)" in " ".join(text.split()) and "; 1 fail." in " ".join(text.split())
+    assert "table2.Short.a" in text
     assert "| c1 | result | ✅ holds | Sec. V |" in text
     assert "- **c1**: the paper says “q”\n  *Evidence:* 1 test(s): 1 holds" in text
     assert "| table2.Short.a | 1 | 0.5 | 1.5 | 2 | relative | 0.1 |" in text and "- **[R1]** r" in text
@@ -104,3 +105,27 @@ def test_the_revision_is_dirty_for_changed_code_not_for_regenerated_report_files
     assert markdown_report.code_revision() == clean
     (tmp_path / "code.py").write_text("x = 2\n")
     assert markdown_report.code_revision() == f"{clean}-dirty"
+
+
+def test_counts_and_reason_numbers_are_the_same_in_every_report() -> None:
+    """index.md, the HTML front page and the check state one count sentence and one [R<n>] per reason."""
+    from pathlib import Path
+
+    from arhc.report import html_report, tolerance
+
+    data = Path(__file__).resolve().parents[1] / "report" / "data" / "compare"
+    cells, reruns = pd.read_csv(data / "cells.csv"), pd.read_csv(data / "reruns.csv")
+    sentence = tolerance.counts_sentence(cells, reruns)
+    markdown = " ".join(markdown_report.tolerance_section(cells, reruns).split())
+    html = " ".join(html_report.deviations_section(cells, reruns).replace("\\", "").split())  # rst escapes _
+    check = " ".join(tolerance.check_message(cells, reruns).split())
+    counts = tolerance.cell_counts(cells)
+    assert sum(counts["by_kind"].values()) == counts["cells"] == len(cells)
+    assert counts["compared"] + counts["deviating"] + counts["not_compared"] == counts["cells"]
+    for text in (markdown, html, check):
+        assert " ".join(sentence.split()) in text
+    numbers = tolerance.reason_numbers(cells)
+    for reason in set(cells.loc[cells["kind"] == "deviates", "reason"]):
+        ref = f"[R{numbers[reason]}]"
+        first_words = " ".join(reason.split()[:6])
+        assert f"**{ref}** {first_words}" in markdown and f"**{ref}** {first_words}" in html

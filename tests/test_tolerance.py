@@ -137,9 +137,21 @@ def test_reruns_ignore_timing_only(tmp_path) -> None:
     assert "legs[0].cost" in failure
 
 
-def test_check_message() -> None:
-    assert tolerance.check_message([]).startswith("check passed")
-    assert "2 item(s)" in tolerance.check_message(["a", "b"])
+def test_check_message_gives_the_counts_by_kind_and_each_failing_cell() -> None:
+    compared = tolerance.compare_cells(
+        cells(Short__cost_there=103.0, Long__cost_there=150.0, Short__comp_there=0.1, Long__comp_there=0.2, Long__comp_there_ratio=3.0),
+        tolerance.load_tolerances(TOLERANCES, PAPER), BANDS,
+    )
+    reruns = pd.DataFrame([{"rerun": "r.json", "batch": "b.json", "identical": True, "difference": ""}])
+    message = tolerance.check_message(compared, reruns)
+    first, *failing = message.splitlines()
+    assert first.startswith("check FAILED: 1 item(s) outside tolerance")
+    assert "5 table cells with a paper value: 3 compared with it within their tolerance (relative 2, factor 1)" in first
+    assert "0 do not reproduce it (deviates) and 2 are not comparable (not_compared)" in first and "1 fail." in first
+    assert "1 of 1 traced re-runs reproduce" in first
+    assert failing == ["  table2.Long.cost_there: ours 150, paper 100 (relative 0.05)"]
+    passing = tolerance.check_message(compared[compared["passed"]], reruns)
+    assert passing.startswith("check passed.") and "0 fail." in passing and len(passing.splitlines()) == 1
 
 
 COMMITTED_TABLES = [ROOT / "report" / "tables" / f"table{n}.csv" for n in range(1, 7)]

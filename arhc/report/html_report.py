@@ -15,11 +15,12 @@ from typing import Any
 
 import pandas as pd
 
+from arhc.report import answer
 from arhc.report.aggregate import format_interval, format_number
 from arhc.report.claims import FAILS, HOLDS, IDENTITY, INCONCLUSIVE, NOT_EVALUATED, RESULT
 from arhc.report.manifest import TABLES
 from arhc.atomic import write_text
-from arhc.report.markdown_report import numbered_reasons
+from arhc.report.tolerance import counts_sentence, reason_numbers
 
 VERDICT_TEXT = {HOLDS: "holds", FAILS: "does not hold", INCONCLUSIVE: "inconclusive", NOT_EVALUATED: "not evaluated", IDENTITY: "identity"}
 _RST_SPECIAL = re.compile(r"([\\*`_|])")
@@ -81,30 +82,24 @@ def claims_section(claims: pd.DataFrame) -> str:
 
 
 def deviations_section(cells: pd.DataFrame, reruns: pd.DataFrame) -> str:
-    """Counts of the comparison, the failing cells, the cells that do not reproduce the paper (reasons
-    numbered below the table, as many cells share one) and the re-run check."""
+    """The counts (the same sentence as ``index.md`` and the check), the failing cells and the cells
+    that do not reproduce the paper, grouped by their reason (numbered as in ``index.md``)."""
     failed = cells[cells["passed"].map(lambda p: str(p) == "False")]
     deviating = cells[cells["kind"] == "deviates"]
-    refs, reasons = numbered_reasons(deviating["reason"])
-    rows = [
-        [f"``{row['cell']}``", text(row["ours"]), format_interval(row["ci_low"], row["ci_high"]), text(row["paper"]), ref]
-        for row, ref in zip(deviating.to_dict("records"), refs, strict=True)
-    ]
-    identical = reruns["identical"].map(lambda v: str(v) == "True")
+    numbers = reason_numbers(cells)
     out = [
         heading("Deviations from the paper", "-"),
-        f"{len(cells)} table cells, each compared with the paper by the principle ``config/tolerances.yaml`` states "
-        f"for its column.  **{len(deviating)} cells do not reproduce the paper** (listed below with the reason); "
-        f"**{len(failed)} cells fail** their tolerance or regression band (``snakemake check`` fails on these).  "
-        f"**{int(identical.sum())} of {len(reruns)}** traced re-runs reproduce the batch result of the same seed "
-        "exactly (all keys but CPU and wall times).  Every cell: ``cells.csv`` in the Comparison category.\n",
+        f"{text(counts_sentence(cells, reruns))}  Each cell is compared by the principle ``config/tolerances.yaml`` "
+        "states for its column; ``snakemake check`` fails on a failing cell.  Every cell: ``cells.csv`` in the "
+        "Comparison category.\n",
     ]
     if len(failed):
         out.append("Failing cells: " + ", ".join(f"``{cell}``" for cell in failed["cell"]) + ".\n")
-    if rows:
-        out.append(list_table(["cell", "ours", "95 % CI", "paper", "reason"], rows, widths=[34, 14, 26, 14, 12]))
-        out += [f"{i}. [R{i}] {text(reason)}" for i, reason in enumerate(reasons, start=1)]
-        out.append("")
+    for reason, group in deviating.groupby(deviating["reason"].fillna("").astype(str), sort=False):
+        rows = [[f"``{row['cell']}``", text(row["ours"]), format_interval(row["ci_low"], row["ci_high"]), text(row["paper"])]
+                for row in group.to_dict("records")]
+        out.append(f"**[R{numbers[reason]}]** {text(reason)}\n")
+        out.append(list_table(["cell", "ours", "95 % CI", "paper"], rows, widths=[40, 18, 28, 14]))
     return "\n".join(out)
 
 
@@ -127,8 +122,25 @@ def tables_section(tables: Sequence[str | Path]) -> str:
     return "\n".join(out)
 
 
+def answer_block(claims: pd.DataFrame, cells: pd.DataFrame, readings: pd.DataFrame | None = None) -> str:
+    """"Does the paper reproduce?" as reStructuredText, for the top of the front page: the same
+    paragraph and headline claims as the top of ``index.md`` (:mod:`arhc.report.answer`), one
+    bullet per claim."""
+    paragraph = text(answer.answer_paragraph(claims, cells)).replace(r"\*\*", "**")  # its only markup is bold
+    lines = [heading(answer.TITLE, "-"), paragraph, ""]
+    for row in answer.headline_rows(claims, readings):
+        lines.append("- " + answer.line({k: text(v) for k, v in row.items()}, lambda _, c=row["claim"]: f"``{c}``", lambda v: f"**{v}**"))
+    return "\n".join(lines) + "\n"
+
+
 def workflow_rst(
-    *, claims: pd.DataFrame, cells: pd.DataFrame, reruns: pd.DataFrame, tables: Sequence[str | Path], config: Mapping[str, Any]
+    *,
+    claims: pd.DataFrame,
+    cells: pd.DataFrame,
+    reruns: pd.DataFrame,
+    tables: Sequence[str | Path],
+    config: Mapping[str, Any],
+    readings: pd.DataFrame | None = None,
 ) -> str:
     """The whole description: title, how to read the report, claims, deviations, tables.
 
@@ -143,7 +155,8 @@ def workflow_rst(
         "in the menu; ``report/index.md`` in the repository has the same content as Markdown, with the "
         "assumptions, effective parameters and job times.\n"
     )
-    body = "\n".join([heading(title, "="), intro, claims_section(claims), deviations_section(cells, reruns), tables_section(tables)])
+    body = "\n".join([heading(title, "="), answer_block(claims, cells, readings), intro, claims_section(claims),
+                      deviations_section(cells, reruns), tables_section(tables)])
     return "{% raw %}\n" + body + "\n{% endraw %}\n"
 
 
@@ -155,9 +168,11 @@ def write_workflow_rst(
     reruns: str | Path,
     tables: Sequence[str | Path],
     config: Mapping[str, Any],
+    readings: str | Path | None = None,
 ) -> None:
-    """Write the workflow description (atomically) from the claims, comparison and table CSVs."""
+    """Write the workflow description (atomically) from the claims, comparison, table and readings CSVs."""
     write_text(
         out,
-        workflow_rst(claims=pd.read_csv(claims), cells=pd.read_csv(cells), reruns=pd.read_csv(reruns), tables=tables, config=config),
+        workflow_rst(claims=pd.read_csv(claims), cells=pd.read_csv(cells), reruns=pd.read_csv(reruns), tables=tables, config=config,
+                     readings=pd.read_csv(readings) if readings is not None else None),
     )

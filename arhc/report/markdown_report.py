@@ -24,11 +24,12 @@ from typing import Any
 import pandas as pd
 
 from arhc.report import paper_readings as readings_module
-from arhc.report.aggregate import format_number
+from arhc.report.aggregate import format_interval, format_number
 from arhc.atomic import write_text
 from arhc.report.claims import FAILS, HOLDS, IDENTITY, INCONCLUSIVE, NOT_EVALUATED, RESULT
 from arhc.report.manifest import FIGURES, TABLES
-from arhc.report.tolerance import BANDED
+from arhc.report.answer import answer_markdown
+from arhc.report.tolerance import counts_sentence, reason_numbers
 
 PACKAGES = ("arhc", "numpy", "scipy", "pandas", "matplotlib", "numba", "cvxpy", "clarabel", "filterpy", "pyyaml", "snakemake")
 SESSION_GAP_S = 60.0  # idle time [s] that separates two Snakemake invocations in the job records
@@ -160,19 +161,6 @@ def wrap_prose(markdown: str) -> str:
     return "\n".join(out) + ("\n" if markdown.endswith("\n") else "")
 
 
-def numbered_reasons(reasons: pd.Series) -> tuple[list[str], list[str]]:
-    """Short references ``[R1]``... for long, often repeated texts, and the texts in order of first use."""
-    texts = list(dict.fromkeys(reasons.fillna("").astype(str)))
-    refs = [f"[R{texts.index(text) + 1}]" for text in reasons.fillna("").astype(str)]
-    return refs, texts
-
-
-def reasons_list(texts: Sequence[str], refs: Iterable[str] | None = None) -> str:
-    """The texts behind ``refs`` (default: all of them) as a Markdown list."""
-    numbers = [int(ref[2:-1]) for ref in dict.fromkeys(refs)] if refs is not None else range(1, len(texts) + 1)
-    return "\n".join(wrap(f"- **[R{i}]** {texts[i - 1]}", "  ") for i in numbers) + "\n"
-
-
 def _markdown_table(frame: pd.DataFrame) -> str:
     def text(v: Any) -> str:
         if isinstance(v, float):
@@ -234,39 +222,43 @@ def claims_section(claims: pd.DataFrame) -> str:
 
 
 def tolerance_section(cells: pd.DataFrame, reruns: pd.DataFrame) -> str:
-    compared = cells[~cells["kind"].isin(BANDED)]
+    """Counts (:func:`arhc.report.tolerance.counts_sentence`), failing cells, deviations with their
+    reasons beside them, every cell; reasons numbered once for every report (``reason_numbers``)."""
     deviating = cells[cells["kind"] == "deviates"]
-    not_compared = cells[cells["kind"] == "not_compared"]
     failed = cells[cells["passed"].map(lambda p: str(p) == "False")]
+    numbers = reason_numbers(cells)
     out = ["## Comparison with the paper's tables\n"]
     out.append(
-        f"{len(compared)} cells compared with config/paper_values.yaml by the principle config/tolerances.yaml "
-        f"states for each; **{len(deviating)} cells are not reproduced** (kind `deviates`: they fail their "
-        f"column's principle; listed below with the reason); {len(not_compared)} cells are shown but not "
-        "comparable (Matlab seconds).  Deviating and not-compared cells stay inside a regression band around "
-        "the committed full run (config/regression_bands.yaml), and every cost stays above the straight-line "
-        f"bound of its leg.  **{len(failed)} cells fail** (`snakemake check` fails on these).  Reasons are "
-        "numbered ([R1], ...) and listed below each table.\n"
+        f"{counts_sentence(cells, reruns)}  Each cell is compared with config/paper_values.yaml by the principle "
+        "config/tolerances.yaml states for its column; a `deviates` cell fails its column's principle, a "
+        "`not_compared` one cannot be compared (Matlab seconds); both stay inside a regression band around the "
+        "committed full run (config/regression_bands.yaml), and every cost stays above the straight-line bound "
+        "of its leg.  `snakemake check` fails on a failing cell.\n"
     )
-    refs, texts = numbered_reasons(cells["reason"])
-    cells = cells.assign(reason=refs)
     if len(failed):
         out.append(_markdown_table(failed[["cell", "ours", "paper", "kind", "tol", "band_low", "band_high", "lower_bound"]]))
     if len(deviating):
-        out.append("\n**Not reproduced (deviations from the paper).**\n")
-        out.append(_markdown_table(cells.loc[deviating.index, ["cell", "ours", "ci_low", "ci_high", "paper", "reason"]]))
-        out.append("\n" + reasons_list(texts, cells.loc[deviating.index, "reason"]))
+        out.append("\n**Not reproduced (deviations from the paper)**, grouped by their reason:\n")
+        for reason, group in deviating.groupby(deviating["reason"].fillna("").astype(str), sort=False):
+            shown = group.assign(ours=[format_interval_with(o, lo, hi) for o, lo, hi in zip(group["ours"], group["ci_low"], group["ci_high"])])
+            out.append(wrap(f"- **[R{numbers[reason]}]** {reason}", "  "))
+            out.append("  " + "; ".join(f"`{c}` {o} (paper {format_number(p)})" for c, o, p in zip(shown["cell"], shown["ours"], shown["paper"])) + "\n")
+    refs = cells["reason"].fillna("").astype(str).map(lambda text: f"[R{numbers[text]}]")
     out.append("\n<details><summary>Every compared cell and its reason</summary>\n")
     columns = ["cell", "ours", "ci_low", "ci_high", "paper", "kind", "tol", "band_low", "band_high", "lower_bound", "passed", "reason"]
-    out.append("\n" + _markdown_table(cells[columns]) + "\n" + reasons_list(texts) + "\n</details>\n")
+    out.append("\n" + _markdown_table(cells.assign(reason=refs)[columns]) + "\n"
+               + "\n".join(wrap(f"- **[R{n}]** {text}", "  ") for text, n in numbers.items()) + "\n\n</details>\n")
     identical = reruns["identical"].map(lambda v: str(v) == "True")
-    out.append(
-        f"\n**Reproducibility.** {int(identical.sum())} of {len(reruns)} traced re-runs reproduce the batch "
-        "result of the same seed exactly (all keys but CPU and wall times).\n"
-    )
     if not identical.all():
+        out.append("\n**Re-runs that differ from their batch run.**\n")
         out.append(_markdown_table(reruns[~identical][["rerun", "difference"]]))
     return "\n".join(out)
+
+
+def format_interval_with(value: float, low: float, high: float) -> str:
+    """``value [low, high]``, or the value alone without an interval."""
+    interval = format_interval(low, high)
+    return f"{format_number(value)} {interval}".strip()
 
 
 def tables_section(tables: Sequence[str | Path]) -> str:
@@ -410,16 +402,19 @@ def write_index(
     ``reading_cells`` their cells (for the agreement scores)."""
     out = Path(out)
     generated = dt.datetime.now(dt.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+    claims_frame, cells_frame = pd.read_csv(claims), pd.read_csv(cells)
+    readings_frame = pd.read_csv(readings) if readings is not None else None
     parts = [
         f"# Reproduction report: {config['run_label']}\n",
+        answer_markdown(claims_frame, cells_frame, readings_frame),
         "Frew, Langelaan & Joo, *Adaptive Planning Horizon Based on Information Velocity for "
         f"Vision-Based Navigation*, Sec. V.  Generated {generated} by the Snakemake pipeline "
         "(`snakemake --profile workflow/profiles/default`); every number below is computed from "
         "the simulation results in `results/`.\n",
-        claims_section(pd.read_csv(claims)),
-        *([readings_section(pd.read_csv(readings), pd.read_csv(claims), config,
-                            pd.read_csv(reading_cells) if reading_cells is not None else None)] if readings is not None else []),
-        tolerance_section(pd.read_csv(cells), pd.read_csv(reruns)),
+        claims_section(claims_frame),
+        *([readings_section(readings_frame, claims_frame, config,
+                            pd.read_csv(reading_cells) if reading_cells is not None else None)] if readings_frame is not None else []),
+        tolerance_section(cells_frame, pd.read_csv(reruns)),
         tables_section(tables),
         figures_section(figures, out.parent),
         summaries_section(summaries),

@@ -264,10 +264,59 @@ def failing_reruns(compared: pd.DataFrame) -> list[str]:
     return [f"re-run {r.rerun} differs from {r.batch}: {r.difference}" for r in compared.itertuples() if str(r.identical) != "True"]
 
 
-def check_message(failures: list[str]) -> str:
-    if not failures:
-        return "check passed: every compared cell is within its tolerance and every re-run reproduces its batch run"
-    return f"check failed: {len(failures)} item(s) outside tolerance\n" + "\n".join(f"  {f}" for f in failures)
+def _passed(value: Any) -> bool:
+    """``passed`` as written by :func:`compare_cells`, or read back from a CSV as text: only False fails."""
+    return str(value) != "False"
+
+
+def cell_counts(cells: pd.DataFrame) -> dict[str, Any]:
+    """The counts every report and the check state about the compared cells (one definition).
+
+    ``cells``: every table cell with a paper value (:func:`compare_cells`).  Returns the number
+    of ``cells``, of those ``compared`` with the paper's value by a tolerance (the kinds not
+    in :data:`BANDED`) and of those ``within`` it, ``by_kind`` (kind -> count, in the order of :data:`KINDS`), the
+    ``deviating`` and ``not_compared`` ones (judged by their regression band) and the ``failed``.
+    """
+    kinds, compared = cells["kind"].value_counts(), ~cells["kind"].isin(BANDED)
+    return {
+        "cells": len(cells),
+        "compared": int(compared.sum()),
+        "within": int((compared & cells["passed"].map(_passed)).sum()),
+        "by_kind": {kind: int(kinds[kind]) for kind in KINDS if kind in kinds.index},
+        "deviating": int(kinds.get("deviates", 0)),
+        "not_compared": int(kinds.get("not_compared", 0)),
+        "failed": int((~cells["passed"].map(_passed)).sum()),
+    }
+
+
+def counts_sentence(cells: pd.DataFrame, reruns: pd.DataFrame) -> str:
+    """One sentence of the counts, the same words in ``index.md``, the HTML report and the check."""
+    c = cell_counts(cells)
+    compared_kinds = ", ".join(f"{kind} {n}" for kind, n in c["by_kind"].items() if kind not in BANDED)
+    identical = int(reruns["identical"].map(lambda v: str(v) == "True").sum())
+    return (
+        f"{c['cells']} table cells with a paper value: {c['compared']} compared with it within their tolerance "
+        f"({compared_kinds or 'none'}), {c['deviating']} do not reproduce it (deviates) and {c['not_compared']} "
+        f"are not comparable (not_compared), both kept inside a regression band; {c['failed']} fail.  "
+        f"{identical} of {len(reruns)} traced re-runs reproduce their batch run exactly (timing keys aside)."
+    )
+
+
+def reason_numbers(cells: pd.DataFrame) -> dict[str, int]:
+    """Reason text -> its number ``[R<n>]``, in order of first use over every cell (as listed).
+
+    One numbering for every report: a reason is the same [R<n>] wherever it is cited.
+    """
+    return {text: i for i, text in enumerate(dict.fromkeys(cells["reason"].fillna("").astype(str)), start=1)}
+
+
+def check_message(cells: pd.DataFrame, reruns: pd.DataFrame) -> str:
+    """The check's verdict: what passed, the counts by kind, and each failing cell or re-run."""
+    failures = failing_cells(cells) + failing_reruns(reruns)
+    head = "check passed" if not failures else f"check FAILED: {len(failures)} item(s) outside tolerance"
+    lines = [f"{head}.  {counts_sentence(cells, reruns)}"]
+    lines += [f"  {f}" for f in failures]
+    return "\n".join(lines)
 
 
 def main(argv: list[str] | None = None) -> int:

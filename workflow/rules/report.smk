@@ -14,7 +14,14 @@ rule report_index:
         reruns="report/data/compare/reruns.csv",
         readings="report/data/readings/verdicts.csv",
         reading_cells="report/data/readings/cells.csv",
-        code=code("report/markdown_report", "report/manifest", "report/paper_readings", "report/agreement"),
+        code=code(
+            "report/markdown_report",
+            "report/manifest",
+            "report/paper_readings",
+            "report/agreement",
+            "report/answer",
+            "report/tolerance",
+        ),
     output:
         "report/index.md",
     log:
@@ -37,7 +44,10 @@ rule report_description:
         claims="report/data/claims.csv",
         cells="report/data/compare/cells.csv",
         reruns="report/data/compare/reruns.csv",
-        code=code("report/html_report", "report/markdown_report", "report/manifest"),
+        readings="report/data/readings/verdicts.csv",
+        code=code(
+            "report/html_report", "report/markdown_report", "report/manifest", "report/answer", "report/tolerance"
+        ),
     output:
         "report/workflow.rst",
     log:

@@ -13,4 +13,5 @@ html_report.write_workflow_rst(
     reruns=snakemake.input.reruns,
     tables=snakemake.input.tables,
     config=snakemake.params.config,
+    readings=snakemake.input.readings,
 )
