@@ -250,13 +250,31 @@ def test_p_rel_is_the_relative_position_covariance():
 
 def test_consider_update_leaves_the_vehicle_untouched():
     slam = _known_vehicle([0.0, 0.0, 0.0], heading_sigma=0.01)
-    slam.add_landmark_priors([5], [[25.0, 3.0]], [np.eye(2) * 9.0])  # distance / sigma ~ 8: consider
+    slam.add_landmark_priors([5], [[25.0, 3.0]], [np.eye(2) * 49.0])  # distance / sigma ~ 3.6: consider
     x_v, P_vv = slam.x[:8], slam.P[:8, :8]
     slam.update([5], [np.arctan2(3.0, 25.0) + 0.01])
-    assert slam.consider_updates == 1
+    assert slam.consider_updates == 1 and slam.full_updates == 0
     assert np.array_equal(slam.x[:8], x_v) and np.array_equal(slam.P[:8, :8], P_vv)
-    assert np.trace(slam.landmark_covariances()[0]) < 18.0
+    assert np.trace(slam.landmark_covariances()[0]) < 98.0
     np.linalg.cholesky(slam.P)
+
+
+def test_a_wide_landmark_updates_the_vehicle_once_its_parallax_has_shrunk_it():
+    """A landmark first seen with a wide range prior gets consider updates only (its ratio is
+    below the gate), then full updates, which correct the vehicle, once flying past it has shrunk
+    it: the gate is judged on the current covariance, not on the first-sight prior."""
+    slam = _known_vehicle([0.0, 0.0, 0.0], range_prior=(35.0, 12.0), detection_geometry=False)
+    tree, pose = np.array([40.0, 15.0]), np.array([0.0, 0.0, 0.0])
+    kinds = []
+    for epoch in range(6):  # straight flight along x: the bearing sweeps from 0.36 to 0.8 rad
+        before = (slam.full_updates, slam.consider_updates)
+        slam.update([0], [np.arctan2(tree[1] - pose[1], tree[0] - pose[0]) - pose[2]])
+        kinds.append("full" if slam.full_updates > before[0] else "consider" if slam.consider_updates > before[1] else "-")
+        for _ in range(10):
+            slam.predict(0.0, np.zeros(2), DT)
+            pose = step(pose, 0.0, SPEED, DT)
+    assert kinds[0] == "-" and kinds[1] == "consider" and "full" in kinds, kinds
+    assert kinds.index("full") > kinds.index("consider")
 
 
 def test_covariance_stays_symmetric_positive_definite_over_a_flight():

@@ -36,7 +36,8 @@ Scalable unscented filter (docs/performance.md#performance-targets: <= 3 ms CPU 
   range prior ``rho ~ N(r0, sigma_r^2)``; the cross-covariance with the rest of the state by
   regression on the pose.  The first-sight bearing initialises and is not fused again.
 
-Consistency (measured by the Monte Carlo NEES test in ``tests/test_slam.py``) needs four
+Consistency (measured by the Monte Carlo NEES tests in ``tests/test_slam.py`` and, in the closed
+loop, ``tests/test_consistency.py``) needs four
 choices beyond the plain UKF, all about the Gaussian linearisation of eq. 4 in Cartesian
 landmark coordinates, which breaks down when a landmark's relative-position uncertainty is not
 small against its distance (a long range uncertainty at first sight, or a close pass):
@@ -50,9 +51,12 @@ small against its distance (a long range uncertainty at first sight, or a close 
    the whole state only if ``ratio > FULL_UPDATE_RATIO``; if ``MIN_UPDATE_RATIO < ratio <=
    FULL_UPDATE_RATIO`` it updates its landmark only (Schmidt "consider" update: the vehicle and
    the rest of the map keep their estimates, cross-covariances stay exact); below it is skipped.
-3. **Map-only landmarks.**  A landmark initialised with ``r0 / sigma_r <= FULL_UPDATE_RATIO``
-   (a wide range prior) only ever gets consider updates, so its early, poorly linearised
-   estimate can never make the vehicle overconfident.
+3. **Landmarks graduate.**  A landmark initialised with a wide range prior (a Gaussian prior,
+   or a tree entering through the edge of the field of view) gets consider updates while its
+   ratio is low and full updates once its own parallax has shrunk it past the gate: the gate is
+   judged on the current covariance at every epoch.  (An earlier version kept such landmarks
+   map-only for life; with a wide first-sight prior every landmark was then map-only, no bearing
+   ever corrected the vehicle, and it dead-reckoned out of the forest: docs/readings.md#slam-estimator.)
 4. **Heading stabilising noise** ``HEADING_STABILISING_NOISE`` (a heading random walk of
    0.002 rad/sqrt(s), three times the gyro's angle random walk): what linearisation errors
    still leak into the unobservable global heading made heading and position NEES ~20% high
@@ -80,7 +84,12 @@ VEHICLE_STATES = ("x", "y", "psi", "u", "v", "b_ax", "b_ay", "b_g")
 N_VEHICLE = len(VEHICLE_STATES)
 N_IMU_NOISE = 3  # gyro, accel-x, accel-y white noise, augmented into the predict sigma points
 SIGMA_SPREAD_SQ = 3.0  # squared sigma-point spread in standard deviations (Gaussian kurtosis)
-FULL_UPDATE_RATIO = 10.0  # distance / sigma_max(relative position) above which a bearing updates everything
+# distance / sigma_max(relative position) above which a bearing updates everything: the sigma
+# points (+-sqrt(3) sigma_max) then stay within +-25 deg of the central bearing, where atan2 is
+# within 7 % of linear.  10 (+-10 deg) starved the vehicle of updates whenever landmarks or the
+# vehicle itself were uncertain (sigma 0.1 rad: a new tree at 50 m has sigma 5 m across, ratio 10),
+# a state the vehicle never left (P_rel grows with P_pp); closed-loop NEES: tests/test_consistency.py
+FULL_UPDATE_RATIO = 4.0
 MIN_UPDATE_RATIO = 2.0  # below it a bearing is skipped (sigma points would straddle the camera)
 HEADING_STABILISING_NOISE = 0.002  # [rad/sqrt(s)] heading random walk covering linearisation errors
 RANGE_GRID = 200  # candidate ranges for the first-sight range prior
@@ -481,7 +490,8 @@ class BearingSlam:
     Attributes
     ----------
     repairs : times ``P`` had to be projected back to positive definite (expected 0).
-    consider_updates, skipped : bearings fused into their landmark only / not fused (gate).
+    full_updates, consider_updates, skipped : bearings fused into the whole state / into their
+        landmark only / not fused (the linearity gate).
     """
 
     def __init__(
@@ -520,6 +530,7 @@ class BearingSlam:
         self.detection_geometry = bool(detection_geometry)
         self.heading_stabilising_noise = float(heading_stabilising_noise)
         self.repairs = 0
+        self.full_updates = 0
         self.consider_updates = 0
         self.skipped = 0
         dim = N_VEHICLE + 2 * capacity
@@ -531,7 +542,6 @@ class BearingSlam:
         self._P[:N_VEHICLE, :N_VEHICLE] = 0.5 * (P0 + P0.T)
         self._ids: list[int] = []
         self._row: dict[int, int] = {}
-        self._map_only: list[bool] = []
         self._vision_epochs = 0
         self._motion = np.zeros(3)  # estimated displacement [m] and heading change [rad] since the last vision epoch
         # process noise per second on the vehicle states: bias random walks, heading stabilisation
@@ -633,11 +643,10 @@ class BearingSlam:
         P[: self._n, : self._n] = self._P[: self._n, : self._n]
         self._x, self._P = x, P
 
-    def _append(self, ids: NDArray[np.integer], map_only: NDArray[np.bool_]) -> None:
-        for landmark_id, flag in zip(ids, map_only):
+    def _append(self, ids: NDArray[np.integer]) -> None:
+        for landmark_id in ids:
             self._row[int(landmark_id)] = len(self._ids)
             self._ids.append(int(landmark_id))
-            self._map_only.append(bool(flag))
 
     # ------------------------------------------------------------------ filter steps
     def predict(self, gyro: float, accel: ArrayLike, dt: float) -> None:
@@ -689,12 +698,11 @@ class BearingSlam:
         rows = np.array([self._row.get(int(i), -1) for i in ids], dtype=np.int64)
         known = rows >= 0
         ratio = np.zeros(len(ids))
-        map_only = np.zeros(len(ids), dtype=bool)
         if known.any():
             ratio[known] = self._linearity_ratio(rows[known])
-            map_only[known] = [self._map_only[r] for r in rows[known]]
-        full = known & (ratio > FULL_UPDATE_RATIO) & ~map_only
+        full = known & (ratio > FULL_UPDATE_RATIO)
         consider = known & (ratio > MIN_UPDATE_RATIO) & ~full
+        self.full_updates += int(full.sum())
         self.consider_updates += int(consider.sum())
         self.skipped += int(known.sum() - full.sum() - consider.sum())
         if full.any():
@@ -814,7 +822,7 @@ class BearingSlam:
         self._P[:n, n:n_new] = cross.T
         self._P[n:n_new, n:n_new] = 0.5 * (cov + cov.T)
         self._n = n_new
-        self._append(ids, r0 <= FULL_UPDATE_RATIO * sigma_r)
+        self._append(ids)
 
     def add_landmark_priors(self, ids: ArrayLike, means: ArrayLike, covs: ArrayLike) -> None:
         """Append landmarks with a prior map ``N(means (K, 2), covs (K, 2, 2))``, uncorrelated.
@@ -844,4 +852,4 @@ class BearingSlam:
         for k in range(m):
             self._P[n + 2 * k : n + 2 * k + 2, n + 2 * k : n + 2 * k + 2] = 0.5 * (covs[k] + covs[k].T)
         self._n = n_new
-        self._append(ids, np.zeros(m, dtype=bool))
+        self._append(ids)
