@@ -81,6 +81,18 @@ readings:
         range-gauss3:  {first_sight_prior: gaussian, first_sight_range_m: 45.5, first_sight_sigma_m: 3.0}
         range-gauss5:  {first_sight_prior: gaussian, first_sight_range_m: 42.5, first_sight_sigma_m: 5.0}
         range-gauss10: {first_sight_prior: gaussian, first_sight_range_m: 35.0, first_sight_sigma_m: 10.0}
+    bearing-noise:
+      default: "sigma = 0.01 rad: the paper's sigma_v = 0.01 rad read as a standard deviation (symbol and unit)"
+      why: >-
+        Sec. V: "the bearing measurement noise variance is sigma_v = 0.01 rad".  The symbol sigma and
+        the unit rad make 0.01 rad a standard deviation (and eq. 32 writes the variance as
+        E[v^2] = sigma_theta^2); the word "variance" makes it sigma^2 = 0.01 rad^2, sigma = 0.1 rad.
+        Every mission's camera has this noise (the filter, the first-sight prior and the planner's
+        information use it).
+      scenarios: [nav-fixed, nav-mahalanobis, nav-info, exploration, intercept, standoff]
+      seeds: {first: 0, count: 10}
+      alternatives:
+        bearing-variance: {bearing_sigma_rad: 0.1}
     # The re-plan schedule (docs/readings.md#re-plan-schedule).  The default re-plans only at the
     # planner's 2 Hz samples: "the sample time used by the ARHC planner is the vision rate of 2 Hz"
     # (Sec. V), so T_c = 0.2 T_plan is counted in whole 0.5 s stages, to the nearest as the plan's

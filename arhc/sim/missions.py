@@ -54,6 +54,13 @@ _SCHEDULE: dict[str, Param] = {
     "eq34_form": Param("as-read", Choice(schedule.EQ34_FORMS)),
 }
 
+#: Bearing noise of the camera (eq. 4's v_k).  Sec. V: "the bearing measurement noise variance is
+#: sigma_v = 0.01 rad".  The symbol sigma and the unit rad read as a standard deviation, sigma =
+#: 0.01 rad (the default); the word "variance" reads as sigma^2 = 0.01 rad^2, sigma = 0.1 rad (the
+#: reading `bearing-variance`, config readings).  Eq. 32's E[v^2] = sigma_theta^2 uses sigma as a
+#: standard deviation too.  The filter, the first-sight prior and the planner's information use it.
+BEARING_SIGMA = Param(0.01, POSITIVE)
+
 #: Shared parameters of the forest missions.  Values marked "assumed" are not in the paper.
 _FOREST: dict[str, Param] = {
     "n_trees": Param(100, Count()),
@@ -76,6 +83,7 @@ _FOREST: dict[str, Param] = {
     "first_sight_prior": Param("detection-geometry", Choice(("detection-geometry", "gaussian"))),
     "first_sight_range_m": Param(42.5, POSITIVE),  # gaussian only
     "first_sight_sigma_m": Param(5.0, POSITIVE),  # gaussian only
+    "bearing_sigma_rad": BEARING_SIGMA,
     **_SCHEDULE,
 }
 _SAFETY = Param("fixed", Choice(("fixed", "mahalanobis")))
@@ -111,6 +119,7 @@ PARAMS: dict[str, Spec] = {
         "target_prior_sigma2_m2": Param(40.0, POSITIVE),  # assumed: estimate offset and P0 as in exploration
         "target_prior_offset": Param("drawn", Choice(("drawn", "none"))),  # assumed: estimate offset ~ N(0, P0), or at the truth
         "camera_range_m": Param(110.0, POSITIVE),
+        "bearing_sigma_rad": BEARING_SIGMA,
         "duration_s": Param(13.0, POSITIVE),
         "goal_radius_m": Param(4.0, POSITIVE),  # assumed: terminal set around the target estimate, as the navigation goal region
         "backend": _FOREST["backend"],
@@ -163,6 +172,7 @@ def _forest_truth(p: dict[str, Any], rng: np.random.Generator, keep_clear: list[
 
 def _loop(p: dict[str, Any], setting: horizon.HorizonSetting, legs: tuple[Leg, ...], **kw: Any) -> LoopConfig:
     w = p["weights"]
+    kw.setdefault("camera", Camera(sigma=p["bearing_sigma_rad"]))
     if p.get("first_sight_prior") == "gaussian":
         kw.update(range_prior=(p["first_sight_range_m"], p["first_sight_sigma_m"]), detection_geometry=False)
     if "control_horizon_rounding" in p:
@@ -218,7 +228,7 @@ def build_intercept(p: dict[str, Any], setting: str, rngs: dict[str, np.random.G
     # it the squared-distance cost makes a 10 m-radius vehicle orbit the target instead of
     # flying through it; the run still lasts duration_s (CAP over the whole run)
     legs = (Leg("intercept", None, p["duration_s"], p["goal_radius_m"], goal_landmark=0, stop_at_goal=False),)
-    camera = Camera(max_range=p["camera_range_m"])
+    camera = Camera(max_range=p["camera_range_m"], sigma=p["bearing_sigma_rad"])
     return _loop(q, INTERCEPT_HORIZON, legs, camera=camera), truth
 
 

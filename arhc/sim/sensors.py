@@ -37,6 +37,9 @@ def _points_array(points: ArrayLike) -> NDArray[np.float64]:
 class Camera:
     """Monocular camera giving bearings to trees (paper Sec. V: 50 m, 100 deg FOV, 0.01 rad, 2 Hz).
 
+    Every mission sets ``sigma`` from its scenario parameter ``bearing_sigma_rad`` (the paper's
+    "variance is sigma_v = 0.01 rad" read two ways, ``arhc.missions.BEARING_SIGMA``).
+
     Attributes
     ----------
     max_range : detection range ``r_sense`` [m].

@@ -59,6 +59,9 @@ class StandoffParams:
     speed: float = _param(20.0, POSITIVE)  # * faster than the 15 m/s target so it can keep up and circle
     omega_max: float = _param(1.0, POSITIVE)
     camera_range: float = _param(100.0, POSITIVE)  # * r_sense of eq. 34: T_plan between 2.7 s and 13.3 s at 20 m/s
+    # bearing noise sigma of Sec. V ("variance is sigma_v = 0.01 rad": a standard deviation as
+    # printed; 0.1 rad if the word variance is meant, arhc.missions.BEARING_SIGMA)
+    bearing_sigma_rad: float = _param(0.01, POSITIVE)
     standoff_radius: float = _param(40.0, NON_NEGATIVE)  # * minimum allowed aircraft-target distance
     duration_s: float = _param(100.0, POSITIVE)
     dt: float = _param(0.05, Real(0.0, open_low=True, high=0.5))  # at most the 2 Hz camera interval
@@ -254,7 +257,7 @@ def _minimise_standoff(arguments, initial, lo, hi, max_iterations, tolerance):
 def warm_up() -> None:
     """Load the compiled plan kernels once per process, so that no re-plan's CPU time counts it."""
     params = StandoffParams()
-    StandoffPlanner(params, Camera(max_range=params.camera_range)).plan(
+    StandoffPlanner(params, Camera(max_range=params.camera_range, sigma=params.bearing_sigma_rad)).plan(
         np.array(params.aircraft1_start), np.diag([0.1, 0.1, 1.0, 1.0]), None, np.array(params.target_start),
         np.array(params.target_velocity), 4, None, np.random.default_rng(0))
 
@@ -262,7 +265,7 @@ def warm_up() -> None:
 def run_standoff(params: StandoffParams, rng: np.random.Generator, record: bool = False) -> tuple[dict[str, Any], dict[str, Any]]:
     """Simulate the 100 s cooperative standoff mission; return (metrics, trace)."""
     p = params
-    camera = Camera(max_range=p.camera_range)
+    camera = Camera(max_range=p.camera_range, sigma=p.bearing_sigma_rad)
     planner = StandoffPlanner(p, camera)
     phi_dt = cv_transition(1.0 / camera.rate_hz)
     phi_inv = np.linalg.inv(phi_dt)
