@@ -21,6 +21,7 @@ readings:          # every reading on one seed (its quantity's own seed counts r
   seeds: {first: 0, count: 1}
   quantities:
     first-sight-range-prior: {seeds: {first: 0, count: 1}}
+    bearing-noise: {seeds: {first: 0, count: 1}}
     control-horizon-clock: {seeds: {first: 0, count: 1}}
     replan-schedule: {seeds: {first: 0, count: 1}}
 

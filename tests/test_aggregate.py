@@ -195,3 +195,18 @@ def test_rows_differing_from_the_committed_run_ignore_timing_only(nav_frame: pd.
     assert "cost" in difference
     extra = subset.assign(seed=subset["seed"] + 100)
     assert all("not in the committed" in d for d in aggregate.rows_differing_from(extra, nav_frame)[1])
+
+
+def test_a_cell_over_legs_not_all_reached_says_so(nav_frame: pd.DataFrame) -> None:
+    """Table 4's cost of a setting with one of five return legs at its time limit carries the
+    fraction reached (4 / 5) and shows it beside its value; a cell whose legs all reached shows none."""
+    timed_out = (nav_frame["setting"] == "Long") & (nav_frame["leg"] == "back") & (nav_frame["seed"] == 3)
+    frame = nav_frame.assign(reached=np.where(timed_out, 0.0, 1.0))
+    paper = {s: {"with_info_there": 1, "with_info_back": 2, "without_info_there": 3, "without_info_back": 4} for s in SETTINGS}
+    cells = aggregate.table4(frame.assign(scenario="nav-info"), frame, PARAMS, paper, Bootstrap(resamples=100))
+    by = cells.set_index(["row", "column"])
+    assert by.loc[("Long", "without_info_back"), "reached"] == pytest.approx(0.8)
+    assert by.loc[("Long", "without_info_there"), "reached"] == 1.0
+    text = aggregate.cells_markdown(cells)
+    assert "(legs reached 80 %)" in text and text.count("legs reached") == 2  # with and without info, Long back
+    assert aggregate.with_reached({"value": 1.0, "reached": 199 / 200}) == "1 (legs reached 99.5 %)"  # floored, never "100 %"

@@ -428,3 +428,18 @@ def test_every_paper_claim_is_evaluable_on_a_complete_dataset() -> None:
     assert set(result[result.level == "claim"].claim) == {c.id for c in claims.CLAIMS}
     assert (result[result.level == "test"].verdict != NOT_EVALUATED).all()
     assert (result[result.level == "claim"].evidence != "").all()
+
+
+def test_a_claim_over_legs_not_all_reached_says_so() -> None:
+    """A claim judged on legs of which some ended at the time limit carries how many reached."""
+    rng = np.random.default_rng(1)
+    base = rng.normal(50_000, 5_000, size=10)
+    legs = frame(paired_legs("nav-fixed", {"Long": base - 100, "Short": base}))
+    kind = claims.Order("nav-fixed", "cost", ("there",), (("Long", "Short"),))
+    for reached, expect in ((1.0, None), (0.0, "19 of 20")):
+        flagged = legs.assign(reached=np.where((legs["setting"] == "Long") & (legs["seed"] == 4), reached, 1.0))
+        row = claims.evaluate(Evidence(flagged, PAPER), BOOT, [claim_of(kind)], **THRESHOLDS).iloc[0]
+        if expect is None:
+            assert "reached" not in row["evidence"] and row["note"] == ""
+        else:
+            assert f"did not all reach their goal: {expect} reached" in row["evidence"] and expect in row["note"]

@@ -182,3 +182,11 @@ def test_every_compared_cell_fails_when_moved_far(committed_cells: pd.DataFrame)
         name = tolerance.cell_name(*cells.loc[index, ["table", "row", "column"]])
         failing = tolerance.failing_cells(project_compare(cells))
         assert [f.split(":")[0] for f in failing] == [name]
+
+
+def test_a_cell_over_legs_not_all_reached_is_never_within() -> None:
+    """A timed-out leg's cost is the cost of its time limit: its cell is not within, whatever its value."""
+    loose = Tolerance("relative", 0.5, "loose")
+    assert loose.within({"value": 49_600.0, "paper": 49_600.0, "reached": 1.0})
+    assert not loose.within({"value": 49_600.0, "paper": 49_600.0, "reached": 0.99})
+    assert loose.within({"value": 49_600.0, "paper": 49_600.0})  # not over legs with a goal

@@ -41,8 +41,12 @@ COMPUTE_MEASURES = {"comp": "comp_s", "evals": "evaluations", "stage_evals": "st
 DERIVED_COLUMNS = {"table2": tuple(f"{prefix}_{leg}_ratio" for prefix in COMPUTE_MEASURES for leg in ("there", "back"))}
 CELL_COLUMNS = [
     "table", "row", "column", "statistic", "value", "paper", "n", "mean", "median", "std", "ci_low", "ci_high",
-    "p025", "p975", "lower_bound",
+    "p025", "p975", "lower_bound", "reached",
 ]  # fmt: skip
+#: ``reached`` of a cell: the fraction of the legs behind its value that reached their goal (NaN
+#: where the value is not over legs with a goal).  A cell over legs that did not all reach their
+#: goal is never within the paper (``tolerance.Tolerance.within``) and is shown with the fraction
+#: beside its value: a timed-out leg's cost is the cost of 120 s of flight, not of the mission.
 
 
 # -- bootstrap -------------------------------------------------------------------------------
@@ -176,9 +180,14 @@ def _parameter_cell(table: str, row: str, column: str, statistic: str, paper: fl
     return {"table": table, "row": row, "column": column, "statistic": statistic, "paper": paper, "value": float(value)}
 
 
-def _cell(table: str, row: str, column: str, statistic: str, paper: float, values: pd.Series, boot: Bootstrap) -> dict[str, Any]:
-    """A cell whose value is the mean of ``values`` over seeds."""
-    cell = {"table": table, "row": row, "column": column, "statistic": statistic, "paper": paper}
+def _cell(
+    table: str, row: str, column: str, statistic: str, paper: float, values: pd.Series, boot: Bootstrap,
+    reached: pd.Series | None = None,
+) -> dict[str, Any]:
+    """A cell whose value is the mean of ``values`` over seeds; ``reached`` (0/1 per seed) gives its
+    fraction of legs reached (:data:`CELL_COLUMNS`)."""
+    cell = {"table": table, "row": row, "column": column, "statistic": statistic, "paper": paper,
+            "reached": math.nan if reached is None else float(reached.astype(float).mean())}
     v = values.to_numpy(dtype=float)
     mean, low, high = boot.mean(v)
     finite = v[~np.isnan(v)]
@@ -240,9 +249,12 @@ def table2(frame: pd.DataFrame, params: Mapping[str, Mapping[str, Any]], paper: 
         for column in ("w1", "w2", "w3"):
             cells.append(_parameter_cell("table2", row, column, "preset", paper[row][column], preset[column]))
         for leg in ("there", "back"):
-            cost = _cell("table2", row, f"cost_{leg}", "mean", paper[row][f"cost_{leg}"], metric_values(frame, row, leg, "cost"), boot)
+            reached = metric_values(frame, row, leg, "reached")
+            cost = _cell("table2", row, f"cost_{leg}", "mean", paper[row][f"cost_{leg}"], metric_values(frame, row, leg, "cost"), boot,
+                         reached)
             cells.append(_bounded(cost, bounds[leg]))
-            cells.append(_cell("table2", row, f"comp_{leg}", "mean", paper[row][f"comp_{leg}"], metric_values(frame, row, leg, "comp_s"), boot))
+            cells.append(_cell("table2", row, f"comp_{leg}", "mean", paper[row][f"comp_{leg}"], metric_values(frame, row, leg, "comp_s"),
+                               boot, reached))
     if "Short" in set(frame["setting"]):
         for row in _rows(frame["setting"], paper, "table2"):
             if row == "Short":
@@ -254,6 +266,8 @@ def table2(frame: pd.DataFrame, params: Mapping[str, Mapping[str, Any]], paper: 
                     comp, short = metric_values(frame, row, leg, metric), metric_values(frame, "Short", leg, metric)
                     paired = pd.concat([comp, short], axis=1, join="inner")
                     ratio, low, high = boot.ratio_of_means(paired.iloc[:, 0], paired.iloc[:, 1])
+                    both = pd.concat([metric_values(frame, row, leg, "reached"), metric_values(frame, "Short", leg, "reached")],
+                                     axis=1, join="inner")
                     cells.append(
                         {
                             "table": "table2",
@@ -265,6 +279,7 @@ def table2(frame: pd.DataFrame, params: Mapping[str, Mapping[str, Any]], paper: 
                             "n": len(paired.dropna()),
                             "ci_low": low,
                             "ci_high": high,
+                            "reached": float(both.to_numpy().mean()),
                         }
                     )
     return pd.DataFrame(cells, columns=CELL_COLUMNS)
@@ -285,7 +300,8 @@ def table4(
         for label, frame in (("with_info", with_info), ("without_info", without_info)):
             for leg in ("there", "back"):
                 column = f"{label}_{leg}"
-                cost = _cell("table4", row, column, "mean", paper[row][column], metric_values(frame, row, leg, "cost"), boot)
+                cost = _cell("table4", row, column, "mean", paper[row][column], metric_values(frame, row, leg, "cost"), boot,
+                             metric_values(frame, row, leg, "reached"))
                 cells.append(_bounded(cost, bounds[leg]))
     return pd.DataFrame(cells, columns=CELL_COLUMNS)
 
@@ -395,13 +411,23 @@ def format_interval(low: Any, high: Any) -> str:
     return "" if pd.isna(low) else f"[{format_number(low)}, {format_number(high)}]"
 
 
+def with_reached(cell: Mapping[str, Any]) -> str:
+    """A cell's value, with the fraction of its legs that reached their goal beside it when not all did."""
+    value = format_number(cell["value"])
+    reached = cell.get("reached")
+    if reached is None or pd.isna(reached) or float(reached) >= 1.0:
+        return value
+    percent = math.floor(1000.0 * float(reached)) / 10.0  # floored: 199 of 200 is not "100 %"
+    return f"{value} (legs reached {percent:g} %)"
+
+
 def cells_markdown(cells: pd.DataFrame) -> str:
     """Markdown with one line per cell and one quantity per column: ours, its CI, median, the paper's."""
     lines = ["| row | column | ours (mean) | 95 % CI of the mean | median | paper |", "|---|---|---:|---:|---:|---:|"]
     for cell in cells.to_dict("records"):
         ci = format_interval(cell.get("ci_low"), cell.get("ci_high"))
         median = "" if pd.isna(cell.get("median")) else format_number(cell["median"])
-        lines.append(f"| {cell['row']} | {cell['column']} | {format_number(cell['value'])} | {ci} | {median} | "
+        lines.append(f"| {cell['row']} | {cell['column']} | {with_reached(cell)} | {ci} | {median} | "
                      f"{format_number(cell['paper'])} |")
     return "\n".join(lines) + "\n"
 

@@ -65,6 +65,10 @@ Statistic = Callable[[NDArray[np.float64]], NDArray[np.float64]]
 
 
 # -- evidence --------------------------------------------------------------------------------
+#: Legs that end at a goal region (navigation); a claim over them says how many reached it.
+GOAL_LEGS = ("there", "back")
+
+
 @dataclass(frozen=True)
 class TracedRun:
     """One run's trace arrays (contract: Trace NPZ), its identity and effective parameters."""
@@ -94,6 +98,22 @@ class Evidence:
     fig04: pd.DataFrame | None = None
     cap_times: Mapping[str, NDArray[np.float64]] | None = None
     traces: list[TracedRun] = field(default_factory=list)
+    #: (scenario, setting, leg) groups read by :meth:`paired` since :meth:`start_reading`.
+    read: set[tuple[str, str, str]] = field(default_factory=set, init=False, repr=False, compare=False)
+
+    def start_reading(self) -> None:
+        """Forget the groups read so far (``evaluate`` calls it before each claim)."""
+        self.read = set()
+
+    def legs_reached(self) -> tuple[int, int]:
+        """Legs with a goal (``GOAL_LEGS``) among the groups read: how many reached it, of how many."""
+        reached = total = 0
+        for key in self.read:
+            rows = self._legs_by_group.get(key)
+            if key[2] in GOAL_LEGS and rows is not None and "reached" in rows.columns:
+                values = rows["reached"].astype(float).dropna()
+                reached, total = reached + int(values.sum()), total + len(values)
+        return reached, total
 
     @classmethod
     def load(
@@ -132,6 +152,7 @@ class Evidence:
         """Seeds x ``(scenario, setting, leg, metric)`` columns, seeds present in all (None if any is missing)."""
         series = []
         for scenario, setting, leg, metric in columns:
+            self.read.add((scenario, setting, leg))
             rows = self._legs_by_group.get((scenario, setting, leg))
             if rows is None or metric not in rows.columns:
                 return None
@@ -1100,6 +1121,7 @@ def evaluate(evidence: Evidence, bootstrap: Bootstrap, claims: Iterable[Claim] =
     """
     rows = []
     for claim in claims:
+        evidence.start_reading()
         tests = [test.evaluate(bootstrap, int(thresholds["min_samples"])) for test in claim.comparison.tests(evidence, thresholds)]
         checked = combine((t["verdict"] for t in tests), claim.quantifier)
         common = {"claim": claim.id, "kind": claim.kind, "statement": claim.statement, "quote": claim.quote, "source": claim.source}
@@ -1108,6 +1130,10 @@ def evaluate(evidence: Evidence, bootstrap: Bootstrap, claims: Iterable[Claim] =
             line = f"identity: {claim.identity}. Code check, {evidence_line(tests, checked, detail_if_holds=False)}"
         else:
             verdict, note, line = checked, "", evidence_line(tests, checked)
+        reached, legs = evidence.legs_reached()
+        if reached < legs:  # a timed-out leg's cost or compute is not that of the mission the claim is about
+            note = "; ".join(filter(None, [note, f"over legs not all reached: {reached} of {legs}"]))
+            line = f"{line}; over legs that did not all reach their goal: {reached} of {legs} reached"
         n = sum(t["n"] for t in tests)
         rows.append({**common, "level": "claim", "test": "", "n": n, "verdict": verdict, "note": note, "evidence": line})
         rows.extend({**common, "level": "test", **test, "evidence": ""} for test in tests)

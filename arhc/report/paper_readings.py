@@ -26,7 +26,7 @@ from typing import Any
 import pandas as pd
 
 from arhc.report import agreement, claims
-from arhc.report.aggregate import _BUILDERS, COMPUTE_MEASURES, Bootstrap, _paper_table, format_interval, format_number
+from arhc.report.aggregate import _BUILDERS, COMPUTE_MEASURES, Bootstrap, _paper_table, format_interval, format_number, with_reached
 from arhc.report.manifest import TABLES
 from arhc.report.tolerance import Tolerance, cell_name
 
@@ -131,7 +131,7 @@ def judge_cells(cells: pd.DataFrame, tolerances: Mapping[str, Tolerance]) -> pd.
         name = cell_name(cell["table"], cell["row"], cell["column"])
         tol = tolerances.get(name)
         shown = {"cell": name, "value": cell["value"], "ci_low": cell["ci_low"], "ci_high": cell["ci_high"],
-                 "n": cell["n"], "paper": cell["paper"]}
+                 "n": cell["n"], "paper": cell["paper"], "reached": cell.get("reached", math.nan)}
         if name in COMPUTE_CELLS:
             rows.append({**shown, "section": "compute", "principle": "", "within": None})
         if (cell["table"], cell["row"], cell["column"]) in scored:
@@ -142,7 +142,7 @@ def judge_cells(cells: pd.DataFrame, tolerances: Mapping[str, Tolerance]) -> pd.
     return pd.DataFrame(rows, columns=CELL_JUDGEMENT)
 
 
-CELL_JUDGEMENT = ["cell", "section", "value", "ci_low", "ci_high", "n", "paper", "principle", "within"]
+CELL_JUDGEMENT = ["cell", "section", "value", "ci_low", "ci_high", "n", "paper", "principle", "within", "reached"]
 #: Table 2's compute ratios to Short: Long in CPU seconds and in each work count, every adaptive
 #: setting in stage-evaluations, the measure of the paper's compute (docs/readings.md#compute-counted).
 RATIO_SETTINGS = ("Long", *claims.ADAPTIVE)
@@ -304,7 +304,9 @@ def markdown(
             "Each cell our full run does not reproduce, judged by the principle it fails (config/tolerances.yaml), "
             "with the paper's mean counted as one of 100 runs.  `full` is the main grid; a reading's entry is "
             "*reading value (default value on the same seeds)*; ✓ within the principle, ✗ not.  Only the readings "
-            "of a table's scenarios are shown.  *Brought within by* lists the readings under which the cell is within "
+            "of a table's scenarios are shown.  A value over legs that did not all reach their goal carries the "
+            "fraction reached beside it and is never within (a timed-out leg's cost is not a mission's cost).  "
+            "*Brought within by* lists the readings under which the cell is within "
             "its principle while the default on the same seeds is not (with fewer seeds the Monte Carlo band is wider, "
             "so a cell can pass on them without any reading).", ""]
     if cells.empty:
@@ -435,11 +437,11 @@ def _paired(group: pd.DataFrame, name: str) -> tuple[dict[str, Any] | None, dict
 
 
 def _with_ci(cell: Mapping[str, Any]) -> str:
-    return f"{format_number(cell['value'])} {format_interval(cell['ci_low'], cell['ci_high'])}"
+    return f"{with_reached(cell)} {format_interval(cell['ci_low'], cell['ci_high'])}"
 
 
 def _judged(cell: Mapping[str, Any]) -> str:
-    return f"{format_number(cell['value'])} {'✓' if cell['within'] else '✗'}"
+    return f"{with_reached(cell)} {'✓' if cell['within'] else '✗'}"
 
 
 def _short(verdict: str) -> str:

@@ -63,10 +63,14 @@ class Tolerance:
     def within(self, cell: Mapping[str, Any], band: tuple[float, float] | None = None) -> bool:
         """Whether the regenerated ``cell`` (``value``, ``paper``, ``std``, ``n``, ``p025``, ``p975``) passes.
 
-        A banded kind passes inside ``band``; every kind fails below the cell's ``lower_bound``.
+        A banded kind passes inside ``band``; every kind fails below the cell's ``lower_bound``,
+        and when not every leg behind it reached its goal (``reached`` below 1): the cost of a leg
+        that ended at its time limit is not the cost of the mission the paper's value is of.
         """
         ours, paper = _number(cell.get("value")), _number(cell.get("paper"))
         if math.isnan(ours) or ours < _number(cell.get("lower_bound"), -math.inf):
+            return False
+        if _number(cell.get("reached"), 1.0) < 1.0:
             return False
         if self.kind in BANDED:
             if band is None:
