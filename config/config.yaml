@@ -21,7 +21,7 @@ seeds:
 # consecutive seed numbers (0-99, or 0-9, 10-19, ...) and writes one file per seed, so the seeds
 # of its kind must be whole blocks.  A job costs ~1 s of Python start-up and ~0.2 s of Snakemake's
 # CPU (docs/design.md#seed-blocks-code-inputs-and-threads): the main grid runs each (scenario, setting) in one job of 100 seeds
-# (29 jobs of 4-90 s, 2 cores busy to the end); the readings, with 10-20 seeds, in blocks of 10,
+# (29 jobs of 4-90 s, 2 cores busy to the end); the readings, with 10 seeds, in blocks of 10,
 # every setting of a scenario in one job (29 jobs instead of 132: one start-up per block);
 # traces in blocks of 10 (a block re-runs its unlisted seeds too: 14 short runs here).
 batch_size:
@@ -66,7 +66,9 @@ scenarios:
 # alternative runs on `seeds` (or its quantity's own), paired by seed with the same seeds of the
 # main grid, which stays as it is.
 readings:
-  seeds: {first: 0, count: 20}
+  # 10 seeds (one block of batch_size.readings) per reading: with ~25 readings, 20 seeds would take
+  # the full run past its 12-minute budget on 2 cores (issue 28 point 6; docs/performance.md).
+  seeds: {first: 0, count: 10}
   quantities:
     first-sight-range-prior:
       default: "from the detection geometry (arhc/sim/slam.py): a tree first seen lies in the band just inside the 50 m range"

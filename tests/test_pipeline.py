@@ -175,7 +175,8 @@ def test_every_reading_has_jobs_and_one_reading_seed_reruns_alone() -> None:
     config = full_config()
     run = snakemake("--dry-run", "--forceall", "readings")
     assert run.returncode == 0, run.stderr
-    planned = set(re.findall(r"results/readings/([a-z0-9-]+)/", run.stdout)) - {"report"}  # the section, not a reading
+    # the section and the default's shared claims are no readings
+    planned = set(re.findall(r"results/readings/([a-z0-9-]+)/", run.stdout)) - {"report", "default"}
     alternatives = {name for spec in config["readings"]["quantities"].values() for name in spec["alternatives"]}
     assert planned == alternatives
     one = snakemake("--dry-run", "--forceall", "results/readings/range-gauss5/nav-info/Adapt2/seed0003.json")

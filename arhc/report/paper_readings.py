@@ -99,11 +99,27 @@ def substituted(default: claims.Evidence, reading: Reading, legs: pd.DataFrame, 
     )
 
 
-def compare_claims(default: claims.Evidence, reading: claims.Evidence, boot: Bootstrap, thresholds: Mapping[str, float]) -> pd.DataFrame:
-    """Claim verdicts on the same seeds under the default and under the reading (one row per claim)."""
+def seed_span(seeds: Iterable[int]) -> str:
+    """Name of a block of consecutive seeds, ``0000-0009``: the default's claims on them are computed once."""
+    seeds = list(seeds)
+    if seeds != list(range(seeds[0], seeds[0] + len(seeds))):
+        raise ValueError(f"readings: seeds must be consecutive, got {seeds}")
+    return f"{seeds[0]:04d}-{seeds[-1]:04d}"
+
+
+def compare_claims(
+    default: claims.Evidence, reading: claims.Evidence, boot: Bootstrap, thresholds: Mapping[str, float],
+    default_claims: pd.DataFrame | None = None,
+) -> pd.DataFrame:
+    """Claim verdicts on the same seeds under the default and under the reading (one row per claim).
+
+    ``default_claims`` is ``claims.evaluate`` of ``default`` if already computed (it depends only
+    on the seeds, so every reading on the same seeds shares it; the bootstrap is seeded per call).
+    """
     rows = {}
     for label, evidence in ((DEFAULT, default), ("reading", reading)):
-        frame = claims.evaluate(evidence, boot, **thresholds)
+        given = default_claims if label == DEFAULT else None
+        frame = given if given is not None else claims.evaluate(evidence, boot, **thresholds)
         rows[label] = frame[frame["level"] == "claim"].set_index("claim")
     out = rows[DEFAULT][["statement", "kind", "verdict", "evidence"]].rename(columns={"verdict": "default", "evidence": "default_evidence"})
     out["reading"] = rows["reading"]["verdict"]
@@ -166,8 +182,12 @@ def evaluate_reading(
     tolerances: Mapping[str, Tolerance],
     boot: Bootstrap,
     thresholds: Mapping[str, float],
+    default_claims: pd.DataFrame | None = None,
 ) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Claims and deviating cells of one reading, paired with the default on the reading's seeds.
+
+    ``default_claims``: the default's claims on the reading's seeds, if computed already
+    (``compare_claims``).
 
     ``evidence`` and ``params`` are the main grid's (every scenario); ``reading_*`` the
     reading's for its scenarios.  Returns ``(verdicts, cells)``: one row per claim (``default``
@@ -175,7 +195,7 @@ def evaluate_reading(
     """
     default = on_seeds(evidence, reading.seeds)
     under = substituted(default, reading, pd.concat(reading_legs.values(), ignore_index=True), reading_traces)
-    verdicts = compare_claims(default, under, boot, thresholds)
+    verdicts = compare_claims(default, under, boot, thresholds, default_claims)
     verdicts.insert(1, "reading_name", reading.name)
     frames = []
     for table in JUDGED_TABLES:

@@ -272,6 +272,8 @@ def benchmark_files():
         for block in READING_BLOCKS.of(READINGS[reading].seeds)
     ]
     files += [f"results/benchmarks/readings/{reading}/claims.tsv" for reading in READINGS]
+    spans = sorted({readings_module.seed_span(reading.seeds) for reading in READINGS.values()})
+    files += [f"results/benchmarks/readings/default/seeds{span}.tsv" for span in spans]
     return files + ["results/benchmarks/compare.tsv", "results/benchmarks/claims.tsv"]
 
 
@@ -279,9 +281,7 @@ def benchmark_files():
 # `code` trigger only sees the rule's script).  Simulations depend on the simulation wing
 # `arhc/sim` and the shared base `arhc/*.py`, never on `arhc/report`, so editing a figure,
 # table or claim never re-simulates.
-SIMULATION_CODE = sorted(
-    str(path) for pattern in ("*.py", "sim/*.py") for path in Path(repo("arhc")).glob(pattern)
-)
+SIMULATION_CODE = sorted(str(path) for pattern in ("*.py", "sim/*.py") for path in Path(repo("arhc")).glob(pattern))
 
 
 def code(*modules):

@@ -58,9 +58,38 @@ rule aggregate_reading:
         "../scripts/aggregate.py"
 
 
+rule default_reading_claims:
+    """The main grid's claims on one block of seeds: the default's side of every reading on them
+    (computed once, not once per reading)."""
+    input:
+        legs=aggregate_files(SCENARIOS),
+        fig04="results/fig04.csv",
+        paper=repo(config["paper_values"]),
+        traces=[path for scenario in SCENARIOS for path in trace_files(scenario, KEPT_TRACE)],
+        trace_results=[path for scenario in SCENARIOS for path in trace_files(scenario, KEPT_TRACE_RESULT)],
+        code=code("report/paper_readings", "report/claims", "report/aggregate"),
+    output:
+        "results/readings/default/seeds{span}.csv",
+    log:
+        "logs/readings/default/seeds{span}.log",
+    benchmark:
+        "results/benchmarks/readings/default/seeds{span}.tsv"
+    wildcard_constraints:
+        span=r"\d{4}-\d{4}",
+    priority: 10
+    conda:
+        CONDA_ENV
+    params:
+        bootstrap=config["bootstrap"],
+        thresholds=config["claims"],
+    script:
+        "../scripts/default_claims.py"
+
+
 rule reading_claims:
     """Claims and deviating cells under one reading and under the default, on the reading's seeds."""
     input:
+        default_claims=lambda wildcards: f"results/readings/default/seeds{readings_module.seed_span(READINGS[wildcards.reading].seeds)}.csv",
         legs=aggregate_files(SCENARIOS),
         params=[f"report/data/{scenario}/params.json" for scenario in SCENARIOS],
         reading_legs=lambda wildcards: reading_aggregates(wildcards.reading),
@@ -177,8 +206,8 @@ rule closest_reading:
         "logs/closest_reading.log",
     benchmark:
         "results/benchmarks/closest_reading.tsv"
-    threads: 2
     conda:
         CONDA_ENV
+    threads: 2
     script:
         "../scripts/closest_reading.py"

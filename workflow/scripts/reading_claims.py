@@ -21,6 +21,7 @@ verdicts, cells = paper_readings.evaluate_reading(
     tolerances=tolerance.load_tolerances(inp.tolerances, inp.paper),
     boot=aggregate.Bootstrap(**snakemake.params.bootstrap),
     thresholds=snakemake.params.thresholds,
+    default_claims=aggregate.read_frame(inp.default_claims),
 )
 aggregate.write_frame(verdicts, snakemake.output.verdicts)
 aggregate.write_frame(cells, snakemake.output.cells)
