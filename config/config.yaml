@@ -201,6 +201,7 @@ closest:
     gradients: [default, gradients-fd]
     initial-guess-search: [default, search-random]
     first-sight-range-prior: [default, range-gauss3, range-gauss5, range-gauss10]
+    bearing-noise: [default, bearing-variance]
 
 # Runs re-simulated with a trace (.npz) for the snapshot and time-series figures and the
 # trace-based claims.  Only these runs write traces (a trace of a 100 s run is ~1 MB).
