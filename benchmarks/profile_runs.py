@@ -8,7 +8,7 @@ then all of them under one ``cProfile.Profile``, and prints the top functions by
 and by ``cumtime`` and a breakdown by component, as fractions of the profiled time:
 
 * planner: the compiled SQP of the default backend (one call per solve, the cost kernel
-  inside); for the scipy backends the Python driver of SLSQP (ours, ``planner._slsqp_core``, or
+  inside); for the scipy backends the Python driver of SLSQP (ours, ``planner.slsqp._slsqp_core``, or
   scipy's wrapper for ``slsqp-scipy`` / ``slsqp-fd``), the SLSQP core (compiled), our memoised
   cost form (Python) and the numba cost kernels under it; the random search (candidates,
   batch kernel, distinct starts), the rest of ``plan`` and the problem construction;
@@ -36,7 +36,7 @@ from arhc.sim import costs, simulation
 from arhc.sim.missions import run_scenario
 
 KERNELS = {
-    costs: ("_rollout_with_jacobian", "_terms", "_batch_kernel", "_lattice_kernel", "_chain_rule", "_constraint_kernel", "_constrained_form_kernel"),
+    costs: ("_rollout_with_jacobian", "_terms", "_batch_kernel", "_lattice_kernel", "_chain_rule", "_constraint_kernel", "constrained_form_kernel"),
     simulation: ("_fly_steps",),
 }
 
@@ -65,28 +65,28 @@ def breakdown(stats: pstats.Stats) -> list[tuple[str, float]]:
 
     total = cum("arhc/sim/missions.py", "run_scenario")
     kernels = {name: cum(module.__name__.replace(".", "/") + ".py", name) for module, names in KERNELS.items() for name in names}
-    plan = cum("arhc/sim/planner.py", "plan")
+    plan = cum("arhc/sim/planner/planning.py", "plan")
     replan = cum("arhc/sim/simulation.py", "_replan")
     # the optimiser: our driver of SLSQP's compiled step (backend slsqp) or scipy's minimize (slsqp-scipy, -fd)
-    driver = cum("arhc/sim/planner.py", "_slsqp_core") + cum("scipy/optimize/_minimize.py", "minimize")
+    driver = cum("arhc/sim/planner/slsqp.py", "_slsqp_core") + cum("scipy/optimize/_minimize.py", "minimize")
     core = sum(v[2] for k, v in raw.items() if k[0] == "~" and "slsqp" in k[2] and "minimize" not in k[2])
-    callbacks = cum("arhc/sim/planner.py", "at")  # the memoised cost form every driver calls
+    callbacks = cum("arhc/sim/planner/slsqp.py", "at")  # the memoised cost form every driver calls
     # kernel time under the callbacks: through linearise / evaluate / safety_constraints called by at / constraints
     under = 0.0
     for via in ("linearise", "evaluate", "safety_constraints"):
         whole = cum("arhc/sim/costs.py", via)
-        from_callbacks = edge(("arhc/sim/costs.py", via), ("arhc/sim/planner.py", "at")) + edge(
-            ("arhc/sim/costs.py", via), ("arhc/sim/planner.py", "constraints")
+        from_callbacks = edge(("arhc/sim/costs.py", via), ("arhc/sim/planner/slsqp.py", "at")) + edge(
+            ("arhc/sim/costs.py", via), ("arhc/sim/planner/slsqp.py", "constraints")
         )
         if whole > 0:
             inner = sum(edge(("arhc/sim/costs.py", k), ("arhc/sim/costs.py", via)) for k in KERNELS[costs] if k in kernels)
             under += inner * from_callbacks / whole
-    under += kernels.get("_constrained_form_kernel", 0.0)  # the fused callback kernel (all under the callbacks)
-    compiled = cum("arhc/sim/planner.py", "_minimise_constrained_form")  # backend sqp: the whole solve, kernel included
-    search_generation = cum("arhc/sim/planner.py", "candidate_sequences")
+    under += kernels.get("constrained_form_kernel", 0.0)  # the fused callback kernel (all under the callbacks)
+    compiled = cum("arhc/sim/planner/compiled_sqp.py", "minimise_constrained_form")  # backend sqp: the whole solve, kernel included
+    search_generation = cum("arhc/sim/planner/guesses.py", "candidate_sequences")
     search_batch = cum("arhc/sim/costs.py", "evaluate_batch") + cum("arhc/sim/costs.py", "evaluate_lattice")
     batch_kernels = kernels["_batch_kernel"] + kernels["_lattice_kernel"]
-    search_starts = cum("arhc/sim/planner.py", "distinct_starts")
+    search_starts = cum("arhc/sim/planner/guesses.py", "distinct_starts")
     planner_kernels = sum(v for k, v in kernels.items() if k != "_fly_steps")
     other_kernels = planner_kernels - under - batch_kernels
     steps = cum("arhc/sim/simulation.py", "_fly")  # the 20 Hz blocks: truth, IMU, SLAM predict, tally

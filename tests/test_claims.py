@@ -18,6 +18,7 @@ import pandas as pd
 import pytest
 
 from arhc.report import claims, markdown_report
+from arhc.report.claims import trace_metrics
 from arhc.report.aggregate import Bootstrap
 from arhc.report.claims import ANY, FAILS, HOLDS, IDENTITY, INCONCLUSIVE, NOT_EVALUATED, Evidence, Hypothesis
 
@@ -322,7 +323,7 @@ def test_standoff_horizon_out_of_view() -> None:
     assert math.isnan(claims.horizon_change_out_of_view(standoff_trace("1" * 30, 13.0, 6.0)))
     # a sighting trigger's short horizon right before the target leaves is not "the horizon before"
     flat = standoff_trace("1" * 10 + "0" * 10 + "1" * 3 + "0" * 10, 13.0, 13.0, trigger_at=20)
-    assert claims._trigger_horizon(flat).tolist().count(True) == 1
+    assert trace_metrics._trigger_horizon(flat).tolist().count(True) == 1
     assert claims.horizon_change_out_of_view(flat) == pytest.approx(0.0)
 
 

@@ -144,10 +144,10 @@ def test_finite_difference_backend_reaches_the_analytic_optimum(benchmark_instan
 def test_evaluation_count_is_every_call_of_the_cost_function(backend: str, monkeypatch: pytest.MonkeyPatch) -> None:
     """``n_optimiser_evaluations`` equals the calls of the compiled cost form counted from outside;
     ``n_evaluations`` adds the candidates, 2 comparisons per start and the final breakdown."""
-    import arhc.sim.planner as planner
+    from arhc.sim.planner import constrained  # the problem every SQP backend solves
 
     calls = []
-    real_form = planner.constrained_form
+    real_form = constrained.constrained_form
 
     def counted_form(*args, **kwargs):
         form = real_form(*args, **kwargs)
@@ -158,7 +158,7 @@ def test_evaluation_count_is_every_call_of_the_cost_function(backend: str, monke
 
         return wrapper
 
-    monkeypatch.setattr(planner, "constrained_form", counted_form)
+    monkeypatch.setattr(constrained, "constrained_form", counted_form)
     problem = PlanningProblem(pose=np.zeros(3), goal=np.array([270.0, 0.0]), obstacles=np.array([[25.0, 0.5]]))
     result = plan(problem, backend, rng=np.random.default_rng(3), n_starts=1)
     n_candidates = len(candidate_sequences(problem, np.random.default_rng(3), 128))
@@ -236,8 +236,8 @@ def test_the_compiled_solver_is_loaded_from_numbas_cache_in_a_new_process() -> N
     """A numba function passed as an argument into a compiled call is compiled anew in every
     process (~20 s here); the planner's SQP entry names its objective inside, so it is cached."""
     code = ("from arhc import numerics; numerics.apply()\n"
-            "from arhc.sim import planner; planner.warm_up('sqp')\n"
-            "print(sum(planner._minimise_constrained_form.stats.cache_hits.values()))")  # fmt: skip
+            "from arhc.sim import planner; from arhc.sim.planner import compiled_sqp; planner.warm_up('sqp')\n"
+            "print(sum(compiled_sqp.minimise_constrained_form.stats.cache_hits.values()))")  # fmt: skip
     hits = [int(subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout)
             for _ in range(2)]  # the first process may compile and write the cache
     assert hits[1] >= 1

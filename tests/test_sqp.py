@@ -8,7 +8,8 @@ import pytest
 
 from arhc.sim import sqp
 from arhc.sim.costs import CostModel
-from arhc.sim.planner import _barrier_constrained_form, plan
+from arhc.sim.planner import plan
+from arhc.sim.planner.constrained import barrier_constrained_form
 
 
 def test_qp_meets_the_karush_kuhn_tucker_conditions_on_random_problems() -> None:
@@ -100,7 +101,7 @@ def _counted_form(counter, kernel, arguments, x):
 def test_evaluations_are_the_calls_of_the_objective(differences: bool, benchmark_instances) -> None:
     problem = benchmark_instances(1, 10, seed=6)[0]
     model = CostModel.from_problem(problem)
-    form, _ = _barrier_constrained_form(model, np.zeros(problem.n_stages))  # the planner's problem
+    form, _ = barrier_constrained_form(model, np.zeros(problem.n_stages))  # the planner's problem
     counter = np.zeros(1, dtype=np.int64)
     bound = np.full(problem.n_stages, model.omega_max)
     arguments = (counter, form.func, form.args)

@@ -13,19 +13,19 @@ from __future__ import annotations
 import json
 import math
 from collections.abc import Callable, Iterable, Mapping
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import pandas as pd
 import yaml
-from numpy.typing import ArrayLike, NDArray
 
+from arhc.atomic import write_text
 from arhc.report.cost_bounds import there_and_back_bounds
 from arhc.report.manifest import TABLES
-from arhc.atomic import write_text
+from arhc.report.statistics import COMPUTE_MEASURES, Bootstrap, format_interval, format_number
 from arhc.run_result import is_timing
+
 
 #: Top-level result keys that are not per-run numbers.
 RUN_META = ("scenario", "setting", "seed", "params", "legs", "versions")
@@ -37,8 +37,7 @@ WEIGHT_COLUMNS = {"w_u0": "W_u0", "w_nav0": "W_nav0", "w_goal": "W_goal", "w_saf
 #: Measures of the planner's compute effort (column prefix of Table 2's ratios -> leg metric).
 #: The paper's is Matlab CPU seconds of an interpreted cost loop (one pass over the stages per
 #: evaluation): ``stage_evaluations`` counts that work; ``comp_s`` is this implementation's CPU.
-COMPUTE_MEASURES = {"comp": "comp_s", "evals": "evaluations", "stage_evals": "stage_evaluations"}
-DERIVED_COLUMNS = {"table2": tuple(f"{prefix}_{leg}_ratio" for prefix in COMPUTE_MEASURES for leg in ("there", "back"))}
+DERIVED_COLUMNS = {"table2": tuple(f"{m.column}_{leg}_ratio" for m in COMPUTE_MEASURES for leg in ("there", "back"))}
 CELL_COLUMNS = [
     "table", "row", "column", "statistic", "value", "paper", "n", "mean", "median", "std", "ci_low", "ci_high",
     "p025", "p975", "lower_bound", "reached",
@@ -47,55 +46,6 @@ CELL_COLUMNS = [
 #: where the value is not over legs with a goal).  A cell over legs that did not all reach their
 #: goal is never within the paper (``tolerance.Tolerance.within``) and is shown with the fraction
 #: beside its value: a timed-out leg's cost is the cost of 120 s of flight, not of the mission.
-
-
-# -- bootstrap -------------------------------------------------------------------------------
-@dataclass(frozen=True)
-class Bootstrap:
-    """Percentile bootstrap over seeds (rows are resampled together, so paired data stay paired).
-
-    Every call draws from a generator seeded with ``seed``: an interval does not depend on what
-    was computed before it, and the same data give the same interval to the digit.
-    """
-
-    resamples: int = 4000
-    confidence: float = 0.95
-    seed: int = 0
-
-    def __post_init__(self) -> None:
-        if self.resamples < 1:
-            raise ValueError(f"bootstrap resamples must be >= 1, got {self.resamples}")
-        if not 0 < self.confidence < 1:
-            raise ValueError(f"bootstrap confidence must be in (0, 1), got {self.confidence}")
-
-    def interval(
-        self, data: ArrayLike, statistic: Callable[[NDArray[np.float64]], NDArray[np.float64]]
-    ) -> tuple[float, float, float]:
-        """``(estimate, low, high)`` of ``statistic`` over the rows of ``data`` (``(n,)`` or ``(n, k)``).
-
-        ``statistic`` maps a stack of samples ``(B, n, ...)`` to ``(B,)``.  Rows with a NaN are
-        dropped first; no rows give NaNs.
-        """
-        x = np.asarray(data, dtype=float)
-        keep = ~np.isnan(x).reshape(len(x), -1).any(axis=1)
-        x = x[keep]
-        if len(x) == 0:
-            return math.nan, math.nan, math.nan
-        estimate = float(statistic(x[None])[0])
-        rng = np.random.default_rng(self.seed)
-        draws = statistic(x[rng.integers(0, len(x), size=(self.resamples, len(x)))])
-        alpha = (1.0 - self.confidence) / 2.0
-        low, high = np.quantile(draws, [alpha, 1.0 - alpha])
-        return estimate, float(low), float(high)
-
-    def mean(self, values: ArrayLike) -> tuple[float, float, float]:
-        """Mean and its interval."""
-        return self.interval(values, lambda s: s.mean(axis=1))
-
-    def ratio_of_means(self, numerator: ArrayLike, denominator: ArrayLike) -> tuple[float, float, float]:
-        """``mean(numerator) / mean(denominator)`` over paired rows, and its interval."""
-        pairs = np.column_stack([numerator, denominator])
-        return self.interval(pairs, lambda s: s[..., 0].mean(axis=1) / s[..., 1].mean(axis=1))
 
 
 # -- results -> tidy frames ------------------------------------------------------------------
@@ -260,7 +210,7 @@ def table2(frame: pd.DataFrame, params: Mapping[str, Mapping[str, Any]], paper: 
             if row == "Short":
                 continue
             for leg in ("there", "back"):
-                for prefix, metric in COMPUTE_MEASURES.items():
+                for prefix, metric in ((m.column, m.metric) for m in COMPUTE_MEASURES):
                     if metric not in frame:  # results of a version without work counts
                         continue
                     comp, short = metric_values(frame, row, leg, metric), metric_values(frame, "Short", leg, metric)
@@ -338,14 +288,28 @@ def build_table(
     """Cells of one of Tables 1-6 from the aggregates of its scenarios (``arhc.report.manifest``), by name."""
     if table not in _BUILDERS:
         raise ValueError(f"unknown table {table!r}; choose one of {sorted(_BUILDERS)}")
-    reference = _paper_table(paper, table)
     scenarios = TABLES[table].scenarios
     missing = [s for s in scenarios if s not in legs or s not in params]
     if missing:
         raise ValueError(f"{table} needs the results of scenarios {missing}")
-    frames = [read_frame(legs[s]) for s in scenarios]
-    effective = [json.loads(Path(params[s]).read_text()) for s in scenarios]
-    return _BUILDERS[table](table, frames, effective, reference, bootstrap)
+    frames = {s: read_frame(legs[s]) for s in scenarios}
+    effective = {s: json.loads(Path(params[s]).read_text()) for s in scenarios}
+    return table_cells(table, frames, effective, paper, bootstrap)
+
+
+def table_cells(
+    table: str,
+    legs: Mapping[str, pd.DataFrame],
+    params: Mapping[str, Mapping[str, Any]],
+    paper: str | Path | Mapping[str, Any],
+    bootstrap: Bootstrap,
+) -> pd.DataFrame:
+    """Cells of one of Tables 1-6 from the frames and effective parameters of its scenarios in memory."""
+    if table not in _BUILDERS:
+        raise ValueError(f"unknown table {table!r}; choose one of {sorted(_BUILDERS)}")
+    scenarios = TABLES[table].scenarios
+    reference = _paper_table(paper, table)
+    return _BUILDERS[table](table, [legs[s] for s in scenarios], [params[s] for s in scenarios], reference, bootstrap)
 
 
 # -- summaries -------------------------------------------------------------------------------
@@ -392,25 +356,6 @@ RATES = {"fallback_rate": ("fallbacks", "replans")}
 
 
 # -- formatting and writing ------------------------------------------------------------------
-def format_number(x: Any) -> str:
-    """Compact, unit-free rendering: thousands separators for large values, 4 digits otherwise."""
-    if x is None or (isinstance(x, float) and math.isnan(x)):
-        return "–"
-    x = float(x)
-    if x == 0:
-        return "0"
-    if abs(x) >= 1000:
-        return f"{x:,.0f}"
-    if abs(x) >= 1e-3:
-        return f"{x:.4g}"
-    return f"{x:.3g}"
-
-
-def format_interval(low: Any, high: Any) -> str:
-    """``[low, high]`` in :func:`format_number`'s style; empty when there is no interval (NaN, None)."""
-    return "" if pd.isna(low) else f"[{format_number(low)}, {format_number(high)}]"
-
-
 def with_reached(cell: Mapping[str, Any]) -> str:
     """A cell's value, with the fraction of its legs that reached their goal beside it when not all did."""
     value = format_number(cell["value"])

@@ -16,7 +16,7 @@ from typing import Any
 import pandas as pd
 
 from arhc.report import answer
-from arhc.report.aggregate import format_interval, format_number
+from arhc.report.statistics import format_interval, format_number
 from arhc.report.claims import FAILS, HOLDS, IDENTITY, INCONCLUSIVE, NOT_EVALUATED, RESULT
 from arhc.report.manifest import TABLES
 from arhc.atomic import write_text

@@ -26,7 +26,8 @@ from typing import Any
 import pandas as pd
 
 from arhc.report import agreement, claims
-from arhc.report.aggregate import _BUILDERS, COMPUTE_MEASURES, Bootstrap, _paper_table, format_interval, format_number, with_reached
+from arhc.report.aggregate import table_cells, with_reached
+from arhc.report.statistics import COMPUTE_MEASURES, Bootstrap, format_interval, format_number
 from arhc.report.manifest import TABLES
 from arhc.report.tolerance import Tolerance, cell_name
 
@@ -127,15 +128,6 @@ def compare_claims(
     return out.reset_index()
 
 
-def table_cells(
-    table: str, legs: Mapping[str, pd.DataFrame], params: Mapping[str, Mapping[str, Any]], paper: Mapping[str, Any], boot: Bootstrap
-) -> pd.DataFrame:
-    """Cells of ``table`` from per-scenario frames (``aggregate.build_table`` from data in memory)."""
-    scenarios = TABLES[table].scenarios
-    reference = _paper_table(paper, table)
-    return _BUILDERS[table](table, [legs[s] for s in scenarios], [params[s] for s in scenarios], reference, boot)
-
-
 def judge_cells(cells: pd.DataFrame, tolerances: Mapping[str, Tolerance]) -> pd.DataFrame:
     """Each deviating cell judged by the principle it fails (the paper's mean is over 100 runs),
     Table 2's compute ratios to Short (``section`` "compute", unjudged: Long on every measure,
@@ -163,7 +155,7 @@ CELL_JUDGEMENT = ["cell", "section", "value", "ci_low", "ci_high", "n", "paper",
 #: setting in stage-evaluations, the measure of the paper's compute (docs/readings.md#compute-counted).
 RATIO_SETTINGS = ("Long", *claims.ADAPTIVE)
 COMPUTE_CELLS = (
-    *(f"table2.Long.{prefix}_{leg}_ratio" for prefix in COMPUTE_MEASURES for leg in claims.NAV_LEGS),
+    *(f"table2.Long.{prefix}_{leg}_ratio" for prefix in (m.column for m in COMPUTE_MEASURES) for leg in claims.NAV_LEGS),
     *(f"table2.{row}.stage_evals_{leg}_ratio" for row in claims.ADAPTIVE for leg in claims.NAV_LEGS),
 )
 

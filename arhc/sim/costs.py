@@ -654,7 +654,7 @@ def _constraint_kernel(positions, jacobian, stage, obstacle, safe_positions, saf
 
 
 @numba.njit(cache=True)
-def _constrained_form_kernel(
+def constrained_form_kernel(
     pose, speed, ts, goal, has_goal, goal_radius_sq, w_u, w_nav, w_goal, w_safe,
     safe_positions, safe_shapes, r_barrier_sq,
     info_positions, info_prior, info_scale, info_constant, sigma_sq, max_range, half_fov,
@@ -700,7 +700,7 @@ def constrained_form(
         stage, obstacle, model.safe_positions, model.safe_shapes, model.r_barrier_sq, float(scale), float(margin),
     )  # fmt: skip
 
-    return functools.partial(_constrained_form_kernel, *arguments)  # no Python frame per call
+    return functools.partial(constrained_form_kernel, *arguments)  # no Python frame per call
 
 
 @dataclass(frozen=True)

@@ -20,7 +20,7 @@ import pandas as pd
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
-from arhc.report.aggregate import Bootstrap
+from arhc.report.statistics import Bootstrap
 from arhc.report.figures.common import SETTING_COLORS
 
 LEG_TITLES = {"there": "outbound", "back": "return"}
