@@ -127,14 +127,18 @@ def _run(args: argparse.Namespace) -> int:
 def _fig4(out_dir: Path) -> int:
     if out_dir.exists() and not out_dir.is_dir():
         raise OutputError(f"--out {out_dir}: exists and is not a directory; give a folder")
-    from arhc.report.figures.fig04 import write_figure4_outputs
+    # here, not at module level: `arhc run` loads no plotting
+    from arhc.report.figures.common import save_figure
+    from arhc.report.figures.fig04 import render
+    from arhc.sim.bearings_only import write_example
 
-    paths = (out_dir / "fig04.csv", out_dir / "fig04.png")
+    data, cap_times, png = out_dir / "fig04.csv", out_dir / "fig04_cap.json", out_dir / "fig04.png"
     try:
-        write_figure4_outputs(*paths)
+        write_example(data, cap_times)
+        save_figure(render(data, cap_times), png)
     except OutputError as error:
         raise OutputError(f"--out {out_dir}: {error}") from None
-    for path in paths:
+    for path in (data, cap_times, png):
         print(path)
     return 0
 

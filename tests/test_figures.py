@@ -83,12 +83,25 @@ def test_snapshot_figure_from_a_synthetic_trace(tmp_path) -> None:
     assert all(ax.get_legend() is None for ax in fig.axes) and len(fig.legends) == 1  # legend outside the panels
 
 
-def test_write_figure4_outputs(tmp_path) -> None:
-    csv_path, png_path = tmp_path / "out" / "fig04.csv", tmp_path / "out" / "fig04.png"
-    fig04.write_figure4_outputs(csv_path, png_path)
-    assert png_path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    pd.testing.assert_frame_equal(pd.read_csv(csv_path), bearings_only.bot_example(), check_exact=False, rtol=1e-12)
-    assert sorted(p.name for p in csv_path.parent.iterdir()) == ["fig04.csv", "fig04.png"]  # no temp files left
+def test_figure4_is_drawn_from_the_example_files(tmp_path) -> None:
+    data, cap_times = tmp_path / "out" / "fig04.csv", tmp_path / "out" / "fig04_cap.json"
+    bearings_only.write_example(data, cap_times)
+    pd.testing.assert_frame_equal(pd.read_csv(data), bearings_only.bot_example(), check_exact=False, rtol=1e-12)
+    caps = bearings_only.read_cap_times(cap_times)
+    assert set(caps) == {"single", "cooperative"} and caps["single"].tolist() == bearings_only.case_cap_times()["single"].tolist()
+    assert sorted(p.name for p in data.parent.iterdir()) == ["fig04.csv", "fig04_cap.json"]  # no temp files left
+    fig = fig04.render(data, cap_times)
+    assert len([ax for ax in fig.axes if ax.get_visible()]) == 9  # 3 quantities x 3 criteria
+    png = tmp_path / "fig04.png"
+    common.save_figure(fig, png)
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_arhc_fig4_writes_the_data_and_the_figure(tmp_path, capsys) -> None:
+    from arhc.cli import main
+
+    assert main(["fig4", "--out", str(tmp_path)]) == 0
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["fig04.csv", "fig04.png", "fig04_cap.json"]
 
 
 def test_cost_compute_draws_a_reading_as_a_second_row(tmp_path) -> None:

@@ -49,7 +49,7 @@ def test_consistent_with_config_paper_values_and_modules() -> None:
         assert (ROOT / "arhc/report/figures" / f"{module}.py").is_file()
 
 
-@pytest.mark.parametrize(("kind", "scenario"), [("bot", "nav-fixed"), ("trace", None), ("plot", "nav-fixed")])
+@pytest.mark.parametrize(("kind", "scenario"), [("example", "nav-fixed"), ("trace", None), ("plot", "nav-fixed")])
 def test_a_figure_needs_a_known_kind_and_a_scenario_unless_bot(kind: str, scenario: str | None) -> None:
     with pytest.raises(ValueError, match="fig99"):
         manifest.Figure("fig99", kind, scenario, "title", "caption")  # type: ignore[arg-type]

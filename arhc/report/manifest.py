@@ -14,9 +14,9 @@ from dataclasses import dataclass
 from types import MappingProxyType
 from typing import Literal, TypeVar, get_args
 
-#: How a figure is made: ``"bot"`` computes the bearings-only example itself, ``"trace"`` draws
+#: How a figure is made: ``"example"`` draws the bearings-only example (its data from rule ``bearings_only_example``), ``"trace"`` draws
 #: traced runs of its scenario, ``"cost_compute"`` draws the aggregate of its scenario.
-FigureKind = Literal["bot", "trace", "cost_compute"]
+FigureKind = Literal["example", "trace", "cost_compute"]
 FIGURE_KINDS: tuple[FigureKind, ...] = get_args(FigureKind)
 
 
@@ -53,7 +53,7 @@ class Figure:
     id : str
         ``"fig<NN>"``, the stem of its PNG (and of its module in :mod:`arhc.report.figures` unless
         ``kind`` is ``"cost_compute"``, which share :mod:`arhc.report.figures.cost_compute`).
-    kind : {"bot", "trace", "cost_compute"}
+    kind : {"example", "trace", "cost_compute"}
         How it is made (see :data:`FigureKind`).
     scenario : str or None
         The scenario it draws; ``None`` for the bearings-only example, which runs no scenario.
@@ -73,8 +73,8 @@ class Figure:
     def __post_init__(self) -> None:
         if self.kind not in FIGURE_KINDS:
             raise ValueError(f"{self.id}: kind {self.kind!r} is not one of {FIGURE_KINDS}")
-        if (self.scenario is None) != (self.kind == "bot"):
-            raise ValueError(f"{self.id}: a {self.kind!r} figure {'has no' if self.kind == 'bot' else 'needs a'} scenario")
+        if (self.scenario is None) != (self.kind == "example"):
+            raise ValueError(f"{self.id}: a {self.kind!r} figure {'has no' if self.kind == 'example' else 'needs a'} scenario")
 
     @property
     def heading(self) -> str:
@@ -120,7 +120,7 @@ _COST_COMPUTE_CAPTION = (
 FIGURES: Mapping[str, Figure] = _by_id(
     Figure(
         "fig04",
-        "bot",
+        "example",
         None,
         "Information, its velocity and acceleration in the bearings-only example",
         "Information (D-, A- and E-optimality, eqs. 29-31), information velocity and acceleration "

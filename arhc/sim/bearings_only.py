@@ -24,10 +24,14 @@ exactly the information of the measurements taken at ``t_k`` per unit time,
 
 from __future__ import annotations
 
+import json
+from pathlib import Path
+
 import numpy as np
 import pandas as pd
 from numpy.typing import ArrayLike, NDArray
 
+from arhc.atomic import OutputSet, text_writer
 from arhc.sim.information import bearing_information, eta_a, eta_d, eta_e, fim_update, initial_information
 
 UAV_VELOCITIES = np.array([[10.0, 0.0], [0.0, 10.0]])  # m/s, paper
@@ -156,3 +160,21 @@ def case_cap_times(**cap_params: ArrayLike) -> dict[str, NDArray[np.float64]]:
     caps = cap_times(**cap_params)
     return {"single": caps[:1], "cooperative": caps}
 
+
+def write_example(data_path: Path | str, cap_times_path: Path | str) -> None:
+    """Compute the default example and write its data (CSV, :func:`bot_example`) and the CAP
+    times per case (JSON, :func:`case_cap_times`), together or not at all (``arhc.atomic.OutputSet``).
+    Figure 4 (:mod:`arhc.report.figures.fig04`) and its claims read these two files."""
+    outputs = OutputSet({"data": Path(data_path), "cap_times": Path(cap_times_path)})
+    try:
+        frame = bot_example()
+        caps = {case: [float(t) for t in times] for case, times in case_cap_times().items()}
+        outputs.commit({"data": text_writer(frame.to_csv(index=False)), "cap_times": text_writer(json.dumps(caps, indent=1) + "\n")})
+    except BaseException:
+        outputs.discard()
+        raise
+
+
+def read_cap_times(path: Path | str) -> dict[str, NDArray[np.float64]]:
+    """The CAP times per case written by :func:`write_example`."""
+    return {case: np.asarray(times, dtype=float) for case, times in json.loads(Path(path).read_text()).items()}

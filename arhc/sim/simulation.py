@@ -326,6 +326,18 @@ class ClosedLoop:
         out["trees"] = self.truth.landmarks
         return out
 
+    def load_kernels(self, leg: Leg) -> None:
+        """Fly two camera epochs of ``leg`` on a fixed plan (no planner) and build one planning
+        problem: every compiled kernel of the loop runs once (:func:`warm_up`)."""
+        schedule = ReplanSchedule(self.cfg.setting, self.cfg.camera.max_range, self.cfg.ts, self.cfg.dt)
+        schedule.replanned(0.0, 3, False, 0.0, 0, 0, 0)
+        tally = np.array([0.0, np.inf, 0.0, 0.0, 0.0, 0.0])
+        for _ in range(2):
+            self._fly(self.vision_every, np.zeros(3), schedule, self._goal(leg), leg, tally)
+            self._vision()
+        self.information_cost()
+        self._problem(leg, 3)
+
 
 
 @functools.cache
@@ -338,15 +350,8 @@ def warm_up() -> None:
     leg = Leg("warm-up", (100.0, 0.0), time_limit_s=10.0, goal_radius=4.0)
     config = LoopConfig(legs=(leg,), start_pose=(0.0, 0.0, 0.0), setting=horizon.TABLE2["Short"], weights=Weights(),
                         safety="mahalanobis")
-    loop = ClosedLoop(config, GroundTruth(np.array([[30.0, 3.0], [35.0, -4.0]])), seed_streams("warm-up", 0))
-    schedule = ReplanSchedule(config.setting, config.camera.max_range, config.ts, config.dt)
-    schedule.replanned(0.0, 3, False, 0.0, 0, 0, 0)
-    tally = np.array([0.0, np.inf, 0.0, 0.0, 0.0, 0.0])
-    for _ in range(2):
-        loop._fly(loop.vision_every, np.zeros(3), schedule, loop._goal(leg), leg, tally)
-        loop._vision()
-    loop.information_cost()
-    loop._problem(leg, 3)
+    ClosedLoop(config, GroundTruth(np.array([[30.0, 3.0], [35.0, -4.0]])), seed_streams("warm-up", 0)).load_kernels(leg)
+
 
 #: How a block of :func:`_fly_steps` ended: all its steps flown; at a camera epoch (its last step);
 #: at the goal with ``stop_at_goal``; before a step whose prediction needs a covariance repair.

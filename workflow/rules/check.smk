@@ -35,7 +35,8 @@ rule claims:
     """Each claim of the paper tested on the regenerated data (paired bootstrap over seeds)."""
     input:
         legs=aggregate_files(SCENARIOS),
-        fig04="results/fig04.csv",
+        fig04=FIG04_DATA,
+        fig04_cap=FIG04_CAP_TIMES,
         paper=repo(config["paper_values"]),
         traces=[path for scenario in SCENARIOS for path in trace_files(scenario, KEPT_TRACE)],
         trace_results=[path for scenario in SCENARIOS for path in trace_files(scenario, KEPT_TRACE_RESULT)],

@@ -80,6 +80,9 @@ def simulation_priority(wildcards):
 CONDA_ENV = "../envs/arhc.yaml"
 
 RUN = "results/runs/{scenario}/{setting}/seed{seed}.json"
+#: Figure 4's data: the bearings-only example and its closest-approach times (rule bearings_only_example).
+FIG04_DATA = "results/fig04.csv"
+FIG04_CAP_TIMES = "results/fig04_cap.json"
 TRACE = "results/traces/{scenario}/{setting}/seed{seed}.npz"
 TRACE_RESULT = "results/traces/{scenario}/{setting}/seed{seed}.json"
 # Committed copies (workflow/rules/keep.smk): figures, claims and the re-run check read these, so a
@@ -265,6 +268,7 @@ def benchmark_files():
     files += [f"results/benchmarks/tables/{table}.tsv" for table in TABLES]
     files += [f"results/benchmarks/tables/summary-{scenario}.tsv" for scenario in SCENARIOS]
     files += [f"results/benchmarks/figures/{figure}.tsv" for figure in FIGURES]
+    files += ["results/benchmarks/bearings_only_example.tsv"]
     files += [
         f"results/benchmarks/readings/{reading}/{scenario}/block{block}.tsv"
         for reading in READINGS
@@ -287,8 +291,12 @@ SIMULATION_CODE = sorted(
 
 
 def code(*modules):
-    """Source files of `arhc` modules, e.g. code("report/aggregate", "report/figures/common")."""
-    return [repo(f"arhc/{module}.py") for module in dict.fromkeys(modules)]
+    """Source files of `arhc` modules or packages, e.g. code("report/aggregate", "report/claims")."""
+    files = []
+    for module in dict.fromkeys(modules):
+        package = Path(repo(f"arhc/{module}"))
+        files += sorted(str(path) for path in package.rglob("*.py")) if package.is_dir() else [f"{package}.py"]
+    return files
 
 
 #: Every file the pipeline makes (inputs of `all`, see the Snakefile).
@@ -301,7 +309,8 @@ ALL_PRODUCTS = [
     *[f"report/tables/{table}.{ext}" for table in TABLES for ext in ("csv", "md")],
     *[f"report/tables/summary-{scenario}.{ext}" for scenario in SCENARIOS for ext in ("csv", "md")],
     *[f"report/figures/{figure}.png" for figure in FIGURES],
-    "results/fig04.csv",
+    FIG04_DATA,
+    FIG04_CAP_TIMES,
     "report/data/claims.csv",
     "report/data/compare/cells.csv",
     "report/data/compare/reruns.csv",

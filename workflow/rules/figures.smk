@@ -4,30 +4,53 @@
 # scenario with its number and title as labels.
 
 
+rule bearings_only_example:
+    """The data of Figure 4: information, its velocity and acceleration in the bearings-only
+    example (Sec. III), and the closest-approach times; the figure and the claims read them."""
+    input:
+        code=code("sim/bearings_only", "sim/information", "atomic"),
+    output:
+        data=FIG04_DATA,
+        cap_times=FIG04_CAP_TIMES,
+    log:
+        "logs/bearings_only_example.log",
+    benchmark:
+        "results/benchmarks/bearings_only_example.tsv"
+    priority: 3  # no simulation input: early, so it never holds up the claims at the end
+    conda:
+        CONDA_ENV
+    script:
+        "../scripts/bearings_only_example.py"
+
+
 rule fig04:
     """Figure 4: information, its velocity and acceleration in the bearings-only example."""
     input:
-        code=code("sim/bearings_only", "sim/information", "report/figures/fig04", "report/figures/common"),
+        data=FIG04_DATA,
+        cap_times=FIG04_CAP_TIMES,
+        code=code("report/figures/fig04", "report/figures/common"),
     output:
-        png=report(
+        report(
             "report/figures/fig04.png",
             caption="../report/figure.rst",
             category="Figures",
             **figure_report("fig04"),
         ),
-        csv="results/fig04.csv",
     log:
         "logs/figures/fig04.log",
     benchmark:
         "results/benchmarks/figures/fig04.tsv"
-    priority: 3  # no simulation input: early, so it never holds up the claims at the end
+    priority: 3
     conda:
         CONDA_ENV
     params:
+        module="fig04",
+        options={},
+        dpi=config["figures"]["dpi"],
         heading=manifest.FIGURES["fig04"].heading,
         caption=manifest.FIGURES["fig04"].caption,
     script:
-        "../scripts/fig04.py"
+        "../scripts/figure.py"
 
 
 rule cost_compute_figure:

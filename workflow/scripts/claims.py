@@ -9,6 +9,7 @@ sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 evidence = claims.Evidence.load(
     legs=snakemake.input.legs,
     fig04=snakemake.input.fig04,
+    fig04_cap=snakemake.input.fig04_cap,
     paper=snakemake.input.paper,
     traces=zip(snakemake.input.traces, snakemake.input.trace_results, strict=True),
 )

@@ -10,7 +10,7 @@ sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 
 inp = snakemake.input
 reading = paper_readings.readings_of(snakemake.config["readings"])[snakemake.wildcards.reading]
-evidence = claims.Evidence.load(legs=inp.legs, paper=inp.paper, fig04=inp.fig04, traces=zip(inp.traces, inp.trace_results, strict=True))
+evidence = claims.Evidence.load(legs=inp.legs, paper=inp.paper, fig04=inp.fig04, fig04_cap=inp.fig04_cap, traces=zip(inp.traces, inp.trace_results, strict=True))
 verdicts, cells = paper_readings.evaluate_reading(
     reading,
     evidence,

@@ -41,6 +41,7 @@ from numpy.typing import NDArray
 
 from arhc.report.statistics import Bootstrap, format_number
 from arhc.run_result import load_run, load_trace
+from arhc.sim.bearings_only import read_cap_times
 
 HOLDS, FAILS, INCONCLUSIVE, NOT_EVALUATED = "holds", "does not hold", "inconclusive", "not evaluated"
 IDENTITY = "identity"  # the verdict of a claim that is an identity of the model (not a result)
@@ -111,18 +112,15 @@ class Evidence:
         legs: Iterable[str | Path],
         paper: str | Path,
         fig04: str | Path | None = None,
+        fig04_cap: str | Path | None = None,
         traces: Iterable[tuple[str | Path, str | Path]] = (),
     ) -> Evidence:
-        """From legs CSVs, the paper values, Figure 4's CSV and ``(trace.npz, result.json)`` pairs.
-
-        The CAP times of Figure 4 come from the example's geometry (``arhc.sim.bearings_only.case_cap_times``).
+        """From legs CSVs, the paper values, Figure 4's data (CSV) and CAP times (JSON) as
+        :func:`arhc.sim.bearings_only.write_example` writes them, and ``(trace.npz, result.json)`` pairs.
         """
         frames = [pd.read_csv(path) for path in legs]
-        fig04_frame = cap_times = None
-        if fig04 is not None:
-            from arhc.sim.bearings_only import case_cap_times
-
-            fig04_frame, cap_times = pd.read_csv(fig04), case_cap_times()
+        fig04_frame = None if fig04 is None else pd.read_csv(fig04)
+        cap_times = None if fig04_cap is None else read_cap_times(fig04_cap)
         return cls(
             legs=pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(columns=["scenario", "setting", "seed", "leg"]),
             paper=yaml.safe_load(Path(paper).read_text()),

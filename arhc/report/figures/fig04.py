@@ -2,15 +2,15 @@
 
 A 3 x 3 grid: rows are the information ``eta`` (eqs. 29-31), its velocity and its acceleration;
 columns the D, A and E criteria.  Each panel shows UAV 1 alone and both UAVs, with open
-circles where each UAV is at its closest approach point (CAP).  :func:`write_figure4_outputs`
-computes the example (:mod:`arhc.sim.bearings_only`) and writes the figure and its data.
+circles where each UAV is at its closest approach point (CAP).  :func:`render` draws it from the
+example's data and CAP times, written by :func:`arhc.sim.bearings_only.write_example` (rule
+``bearings_only_example``).
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import IO
 
 import matplotlib
 
@@ -20,8 +20,9 @@ import matplotlib.pyplot as plt  # noqa: E402  (after the backend is chosen)
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from arhc.sim.bearings_only import CASES, CRITERIA, bot_example, case_cap_times  # noqa: E402
-from arhc.atomic import OutputSet, text_writer  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
+
+from arhc.sim.bearings_only import CASES, CRITERIA, case_cap_times, read_cap_times  # noqa: E402
 
 CASE_STYLE = {
     "single": {"color": "tab:blue", "linestyle": "--", "label": "UAV 1 only"},
@@ -71,17 +72,17 @@ def _clip_spikes(ax: plt.Axes, t: np.ndarray, y: np.ndarray) -> None:
         )
 
 
-def plot_figure4(
-    df: pd.DataFrame,
-    path: Path | str | IO[bytes],
-    cap_times: Mapping[str, Sequence[float]] | None = None,
-) -> None:
-    """Draw Figure 4 from the long-form frame of :func:`arhc.sim.bearings_only.bot_example` and save a PNG.
+def render(data: str | Path, cap_times: str | Path) -> Figure:
+    """Figure 4 from the example's data (CSV) and CAP times (JSON) of :func:`arhc.sim.bearings_only.write_example`."""
+    return figure4(pd.read_csv(data), read_cap_times(cap_times))
+
+
+def figure4(df: pd.DataFrame, cap_times: Mapping[str, Sequence[float]] | None = None) -> Figure:
+    """Draw Figure 4 from the long-form frame of :func:`arhc.sim.bearings_only.bot_example`.
 
     Parameters
     ----------
     df : columns ``t, criterion, case, information, velocity, acceleration``.
-    path : output file (or binary file object); written as PNG whatever its suffix.
     cap_times : CAP time(s) [s] per case (one per UAV in the case); ``None`` uses the
         example's defaults (:func:`arhc.sim.bearings_only.case_cap_times`).
     """
@@ -143,20 +144,4 @@ def plot_figure4(
         ncol=3,
         frameon=False,
     )
-    fig.savefig(path, format="png", dpi=150)
-    plt.close(fig)
-
-
-def write_figure4_outputs(csv_path: Path | str, png_path: Path | str) -> None:
-    """Compute the default BOT example and write its data (CSV) and Figure 4 (PNG), together.
-
-    Both paths are checked before the example is computed (``arhc.atomic.OutputSet``); on any
-    failure neither file is written.
-    """
-    outputs = OutputSet({"csv": Path(csv_path), "png": Path(png_path)})
-    try:
-        df = bot_example()
-        outputs.commit({"csv": text_writer(df.to_csv(index=False)), "png": lambda f: plot_figure4(df, f, case_cap_times())})
-    except BaseException:
-        outputs.discard()
-        raise
+    return fig
