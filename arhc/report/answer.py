@@ -18,7 +18,7 @@ from typing import Any
 
 import pandas as pd
 
-from arhc.report.aggregate import format_number
+from arhc.report.statistics import format_number
 from arhc.report.claims import FAILS, HOLDS, IDENTITY, INCONCLUSIVE, NOT_EVALUATED, RESULT
 from arhc.report.tolerance import cell_counts
 
