@@ -155,7 +155,7 @@ def test_one_seed_is_addressable_and_reruns_only_its_block() -> None:
     assert outputs == [f"results/runs/nav-fixed/Adapt1/seed{k:04d}.json" for k in range(100)]
     inputs = re.search(r"rule simulate:.*?input: ([^\n]+)", run.stdout, re.S).group(1).split(", ")
     assert str(ROOT / "arhc/sim/planner/planning.py") in inputs  # repository files by absolute path (outputs go to output_dir)
-    assert not [path for path in inputs if "figures" in path or path.endswith(("aggregate.py", "claims.py", "reporting.py"))]
+    assert not [path for path in inputs if "/arhc/report/" in path]  # a simulation never depends on how it is judged
 
 
 @pytest.mark.slow

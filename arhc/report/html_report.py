@@ -75,7 +75,7 @@ def claims_section(claims: pd.DataFrame) -> str:
             "(true for any data; their tests only check the code).  Each claim is tested on the regenerated data "
             "with a 95 % percentile-bootstrap interval over seeds: it *holds* when the whole interval satisfies "
             "the claim, *does not hold* when the whole interval violates it, and is *inconclusive* otherwise.  "
-            "Every test: ``claims.csv`` in the Claims category; definitions: ``arhc/report/claims.py``.\n",
+            "Every test: ``claims.csv`` in the Claims category; definitions: ``arhc/report/claims/catalogue.py``.\n",
             list_table(["claim", "kind", "verdict", "the paper says, and the evidence"], rows, widths=[22, 8, 12, 58]),
         ]
     )

@@ -192,7 +192,7 @@ def claims_section(claims: pd.DataFrame) -> str:
         "whole interval violates it; *inconclusive*: the interval straddles the boundary, or the test rests on fewer than "
         "`claims.min_samples` seeds.  A claim holds when all its tests hold and does not hold when any does not (a claim "
         "about *some* case: when any holds, and when none does).  An *identity* is true for any data in the model (the "
-        "reason is given); its tests only check the code.  Definitions: `arhc/report/claims.py`.  The table gives "
+        "reason is given); its tests only check the code.  Definitions: `arhc/report/claims/catalogue.py`.  The table gives "
         "the verdicts; the paper's sentence and the evidence of each claim follow it.\n"
     )
 

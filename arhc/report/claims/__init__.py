@@ -52,6 +52,7 @@ from .engine import (
     ANY,
     COLUMNS,
     FAILS,
+    GOAL_LEGS,
     HOLDS,
     IDENTITY,
     INCONCLUSIVE,
