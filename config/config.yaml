@@ -71,6 +71,10 @@ readings:
   seeds: {first: 0, count: 10}
   quantities:
     first-sight-range-prior:
+      # The paper's words ("the estimates of new obstacles are always highly uncertain") favour a
+      # wide prior; range-floor-5 keeps the geometry's band and floors its sigma at the band's width.
+      # Not the default: with it, under sigma = 0.1 rad, 4 of 20 Short return legs were lost
+      # (docs/readings.md#first-sight-prior-and-bearing-noise).
       default: "from the detection geometry (arhc/sim/slam.py): a tree first seen lies in the band just inside the 50 m range"
       why: >-
         The paper does not say how a landmark is initialised from its first bearing.  A Gaussian
@@ -78,8 +82,9 @@ readings:
         93 % of its mass within sensing range.  sigma 3 m is about as tight as the detection
         geometry, 10 m is wider than a tree can plausibly be.
       scenarios: [nav-fixed, nav-mahalanobis, nav-info]
-      seeds: {first: 0, count: 10}   # wide priors end legs at the 120 s limit: the costliest reading
+      seeds: {first: 0, count: 10}
       alternatives:
+        range-floor-5: {first_sight_sigma_floor_m: 5.0}
         range-gauss3:  {first_sight_prior: gaussian, first_sight_range_m: 45.5, first_sight_sigma_m: 3.0}
         range-gauss5:  {first_sight_prior: gaussian, first_sight_range_m: 42.5, first_sight_sigma_m: 5.0}
         range-gauss10: {first_sight_prior: gaussian, first_sight_range_m: 35.0, first_sight_sigma_m: 10.0}
@@ -200,7 +205,7 @@ closest:
     schedule: [default, tc-steps, tc-stage-up, trigger-keeps-clock, fixed-no-trigger, trigger-enters-view, rate-over-mapped, eq34-as-printed]
     gradients: [default, gradients-fd]
     initial-guess-search: [default, search-random]
-    first-sight-range-prior: [default, range-gauss3, range-gauss5, range-gauss10]
+    first-sight-range-prior: [default, range-floor-5, range-gauss3, range-gauss5, range-gauss10]
     bearing-noise: [default, bearing-variance]
 
 # Runs re-simulated with a trace (.npz) for the snapshot and time-series figures and the
@@ -262,8 +267,8 @@ assumptions:
   - "Intercept and standoff are run over the same seeds as the other scenarios although the paper shows one run each; tables report the mean, median and bootstrap CI over seeds."
   - "Snapshot times of Figs. 5, 9 and 12 are fractions of the run (the paper does not give them)."
   - "SLAM (arhc/sim/slam.py): 2D vehicle state [x, y, psi, u, v, b_ax, b_ay, b_g] (8 states; the paper's 3D estimator had 10) driven by the IMU at 20 Hz; bearings fused at 2 Hz with known data association.  Vehicle prior: start pose sigma 0.1 m / 0.01 rad, speed 0.1 m/s."
-  - "Landmark initialisation (swept as readings, report/readings.md): unscented transform of the inverse bearing with a range prior from the detection geometry (a tree first seen was not visible from the previous epoch's pose, so it usually lies in the 5 m band inside the 50 m range); a tree entering through the field-of-view edge gets a wide prior (2R/3, R/sqrt(18)) and then only updates itself (consider update)."
-  - "Linearity gate of the bearing update: distance / largest relative-position sigma above 10 updates the whole state, 2-10 only the landmark (Schmidt consider update), below 2 the bearing is skipped.  A heading process noise of 0.002 rad/sqrt(s) is added (tuned for NEES consistency, tests/test_slam.py).  Bearings closer than 1 m are not used."
+  - "Landmark initialisation (swept as readings, report/readings.md): unscented transform of the inverse bearing with a range prior from the detection geometry (a tree first seen was not visible from the previous epoch's pose, so it usually lies in the 5 m band inside the 50 m range); a tree entering through the field-of-view edge gets a wide prior over the swept wedge; until its own linearity ratio passes the gate it only updates itself (consider update)."
+  - "Linearity gate of the bearing update: distance / largest relative-position sigma above 4 updates the whole state, 2-4 only the landmark (Schmidt consider update), below 2 the bearing is skipped, judged on the current covariance at every epoch (with 10, and wide landmarks map-only for life, no bearing corrected the vehicle under the wide readings and sigma = 0.1 rad: legs ended at the 120 s limit, docs/readings.md#slam-estimator).  A heading process noise of 0.002 rad/sqrt(s) is added (tuned for NEES consistency, tests/test_slam.py).  Bearings closer than 1 m are not used."
   - "IMU (arhc/sim/sensors.py): gyro noise 0.003 rad/s and accelerometer noise 0.02 m/s^2 per 20 Hz sample, bias random walks 1e-4 rad/s/sqrt(s) and 1e-3 m/s^2/sqrt(s), residual turn-on biases 0.001 rad/s and 0.005 m/s^2 (calibrated at take-off).  With uncalibrated MEMS biases (0.01 rad/s, 0.1 m/s^2) straight flight leaves them unobservable and the estimate drifted by tens of metres within one leg (seed 0: 75 m), so legs were not reached."
   - "The goal is a terminal set in the planner (Sec. II): navigation terms stop at the first planned stage inside the 4 m goal region.  Without it a vehicle with a 10 m turn radius that misses the region can orbit it (seen: every return leg of seeds 0-3 timed out at 120 s)."
   - "Exploration: 90 s, 3-sigma Mahalanobis safety cost (the fixed 4 m radius let 32-44 % of runs hit a tree: the prior errors, sigma 6.3 m, exceed it), W_u0 = W_nav0 = 0 (Table 5); prior map offset by N(0, 40 I) m^2 with P0 = 40 I."

@@ -129,3 +129,23 @@ def test_counts_and_reason_numbers_are_the_same_in_every_report() -> None:
         ref = f"[R{numbers[reason]}]"
         first_words = " ".join(reason.split()[:6])
         assert f"**{ref}** {first_words}" in markdown and f"**{ref}** {first_words}" in html
+
+
+def test_the_report_says_when_the_information_cost_is_inert(tmp_path) -> None:
+    """From Table 4's cells: equal mean costs with and without the information cost are called
+    inert with the largest relative difference; a 1 % difference is not."""
+    import pandas as pd
+
+    from arhc.report.markdown_report import inert_terms_section
+
+    def table(with_info_back: float) -> list[Path]:
+        rows = [{"row": "Long", "column": c, "value": v} for c, v in
+                (("with_info_there", 50_000.0), ("without_info_there", 50_000.0), ("with_info_back", with_info_back),
+                 ("without_info_back", 70_000.0))]
+        pd.DataFrame(rows).to_csv(tmp_path / "table4.csv", index=False)
+        return [tmp_path / "table4.md"]
+
+    text = inert_terms_section(table(70_000.7))
+    assert "is inert under the default" in text and "at most 0.0010 %" in text and "2 paired cells" in text
+    assert "changes the flights" in inert_terms_section(table(70_700.0))
+    assert inert_terms_section([tmp_path / "table2.md"]) == ""

@@ -383,6 +383,39 @@ def closest_markdown(cells: pd.DataFrame, verdicts: pd.DataFrame, found: Mapping
     return " ".join(out) + "\n"
 
 
+#: Below this relative difference of mean costs a term of the objective is called inert.
+INERT_REL = 1e-3
+
+
+def inert_terms_section(tables: Sequence[str | Path]) -> str:
+    """Where a term of the paper's objective changes nothing under the default, with the number.
+
+    The information cost (eq. 9, Table 3's W_info0) is the one term with a paired control: Table 4
+    holds nav-info (with it) beside nav-mahalanobis (without it) on the same seeds.  The largest
+    relative difference of its mean costs says whether the term moved the flights at all.
+    """
+    table4 = [Path(p) for p in tables if Path(p).stem == "table4"]
+    if not table4 or not table4[0].with_suffix(".csv").exists():
+        return ""
+    cells = pd.read_csv(table4[0].with_suffix(".csv")).set_index(["row", "column"])["value"]
+    ratios = [cells[(row, f"with_info_{leg}")] / cells[(row, f"without_info_{leg}")] - 1.0
+              for row in dict.fromkeys(r for r, _ in cells.index) for leg in ("there", "back")
+              if (row, f"with_info_{leg}") in cells.index and (row, f"without_info_{leg}") in cells.index]
+    if not ratios:
+        return ""
+    largest = max(abs(r) for r in ratios)
+    verdict = ("is inert under the default" if largest < INERT_REL else "changes the flights under the default")
+    why = ("  1/trace(P_rel^-1) is at most the smallest variance of P_rel, which the bearings keep near "
+           "(sigma r)^2, so W_info0/eta_A is ~1e-7 of the navigation term whatever the first-sight prior: Figs. 7 "
+           "and 8 show the same flights, and Table 4's with/without comparison is one of equal paths "
+           "(docs/readings.md#first-sight-prior-and-bearing-noise)." if largest < INERT_REL else "")
+    return (f"## Terms of the objective that change nothing\n\nThe information cost (eq. 9, W_info0 = 2e-5 of "
+            f"Table 3) {verdict}: the mean costs of nav-info (with it) and nav-mahalanobis (without it) differ by at "
+            f"most {100 * largest:.4f} % over the {len(ratios)} paired cells of Table 4 (inert below "
+            f"{100 * INERT_REL:g} %).{why}\n")
+
+
+
 def write_index(
     out: str | Path,
     *,
@@ -412,6 +445,7 @@ def write_index(
         "(`snakemake --profile workflow/profiles/default`); every number below is computed from "
         "the simulation results in `results/`.\n",
         claims_section(claims_frame),
+        inert_terms_section(tables),
         *([readings_section(readings_frame, claims_frame, config,
                             pd.read_csv(reading_cells) if reading_cells is not None else None)] if readings_frame is not None else []),
         tolerance_section(cells_frame, pd.read_csv(reruns)),

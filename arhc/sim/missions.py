@@ -83,6 +83,11 @@ _FOREST: dict[str, Param] = {
     "first_sight_prior": Param("detection-geometry", Choice(("detection-geometry", "gaussian"))),
     "first_sight_range_m": Param(42.5, POSITIVE),  # gaussian only
     "first_sight_sigma_m": Param(5.0, POSITIVE),  # gaussian only
+    # detection-geometry only: least sigma of the range prior [m]; 0 keeps the admissible band's
+    # own (~1.4 m).  The reading range-floor-5 floors it at the band's width, 5 m, as the paper's
+    # "the estimates of new obstacles are always highly uncertain" suggests; not the default
+    # (docs/readings.md#first-sight-prior-and-bearing-noise says why)
+    "first_sight_sigma_floor_m": Param(0.0, NON_NEGATIVE),
     "bearing_sigma_rad": BEARING_SIGMA,
     **_SCHEDULE,
 }
@@ -175,6 +180,8 @@ def _loop(p: dict[str, Any], setting: horizon.HorizonSetting, legs: tuple[Leg, .
     kw.setdefault("camera", Camera(sigma=p["bearing_sigma_rad"]))
     if p.get("first_sight_prior") == "gaussian":
         kw.update(range_prior=(p["first_sight_range_m"], p["first_sight_sigma_m"]), detection_geometry=False)
+    elif "first_sight_sigma_floor_m" in p:
+        kw.update(range_sigma_floor=p["first_sight_sigma_floor_m"])
     if "control_horizon_rounding" in p:
         kw.update(schedule=ScheduleOptions(**{field: p[key] for key, field in _SCHEDULE_FIELDS.items()}))
     if "random_candidates" in p:

@@ -71,6 +71,7 @@ class LoopConfig:
     imu: Imu = field(default_factory=Imu)
     range_prior: tuple[float, float] | None = None  # None: the SLAM's default (first epoch, edge of view)
     detection_geometry: bool = True  # first-sight range prior from the detection geometry, else range_prior
+    range_sigma_floor: float = 0.0  # least sigma [m] of the detection-geometry range prior
     n_candidates: int = 128  # random sequences of the planner's initial-guess search
     structured_search: bool = True  # the planner's lattice and swerve-then-pursue candidates besides the random ones
     min_bearing_range: float = 1.0
@@ -102,7 +103,8 @@ class ClosedLoop:
         x0 = np.array([*config.start_pose, config.speed, 0.0, 0.0, 0.0, 0.0])
         # start pose known to 0.1 m / 0.01 rad, speed to 0.1 m/s (assumed); biases from the IMU spec
         p0 = vehicle_prior_covariance(config.imu, position_sigma=0.1, heading_sigma=0.01, velocity_sigma=0.1)
-        self.slam = BearingSlam(x0, p0, config.imu, config.camera, config.range_prior, config.detection_geometry)
+        self.slam = BearingSlam(x0, p0, config.imu, config.camera, config.range_prior, config.detection_geometry,
+                                range_sigma_floor=config.range_sigma_floor)
         if truth.prior_means is not None:
             self.slam.add_landmark_priors(np.arange(len(truth.prior_means)), truth.prior_means, truth.prior_covs)
         self.rate = horizon.UncertaintyRate()

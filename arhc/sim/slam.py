@@ -481,6 +481,10 @@ class BearingSlam:
         ``(2/3, 1/sqrt(18)) * r_sense`` = (33.3, 11.8) m for the 50 m camera.
     detection_geometry : derive the first-sight range prior from the previous epoch's
         invisibility (see :meth:`_first_sight_ranges`).
+    range_sigma_floor : least standard deviation [m] of a detection-geometry range prior (0: the
+        admissible set's own, ~1.5 m for a tree crossing the range circle).  The geometry trusts
+        a detection edge at exactly ``r_sense``; the paper's "the estimates of new obstacles are
+        always highly uncertain" does not (docs/readings.md#first-sight-prior-and-bearing-noise).
     heading_stabilising_noise : heading random walk [rad/sqrt(s)] added to the process noise
         (default 0.002, three times the gyro's own angle random walk): stabilising noise for
         the linearisation errors of the bearing updates, which otherwise leave the global
@@ -503,6 +507,7 @@ class BearingSlam:
         range_prior: tuple[float, float] | None = None,
         detection_geometry: bool = True,
         heading_stabilising_noise: float = HEADING_STABILISING_NOISE,
+        range_sigma_floor: float = 0.0,
         capacity: int = 128,
     ) -> None:
         x0 = np.asarray(x0, dtype=float)
@@ -522,12 +527,15 @@ class BearingSlam:
             raise ValueError(f"range_prior must be (r0 > 0, sigma_r > 0), got {range_prior}")
         if capacity < 1:
             raise ValueError(f"capacity must be >= 1, got {capacity}")
+        if not range_sigma_floor >= 0.0:
+            raise ValueError(f"range_sigma_floor must be >= 0, got {range_sigma_floor}")
         if not heading_stabilising_noise >= 0.0:
             raise ValueError(f"heading_stabilising_noise must be >= 0, got {heading_stabilising_noise}")
         self.imu = imu
         self.camera = camera
         self.range_prior = (r0, sigma_r)
         self.detection_geometry = bool(detection_geometry)
+        self.range_sigma_floor = float(range_sigma_floor)
         self.heading_stabilising_noise = float(heading_stabilising_noise)
         self.repairs = 0
         self.full_updates = 0
@@ -787,7 +795,7 @@ class BearingSlam:
         means[ok] = (weight[ok] @ ranges) / total[ok]
         variance = (weight[ok] @ ranges**2) / total[ok] - means[ok] ** 2
         grid_variance = (camera.max_range / RANGE_GRID) ** 2 / 12.0
-        sigmas[ok] = np.sqrt(np.maximum(variance, 0.0) + grid_variance)
+        sigmas[ok] = np.maximum(np.sqrt(np.maximum(variance, 0.0) + grid_variance), self.range_sigma_floor)
         return means, sigmas
 
     def _initialise(self, ids: NDArray[np.integer], bearings: NDArray[np.float64]) -> None:
