@@ -1,9 +1,9 @@
 # Reproduction pipeline of Frew, Langelaan & Joo, "Adaptive Planning Horizon Based on Information
 # Velocity for Vision-Based Navigation" (Sec. V: Tables 1-6, Figures 4-13).
 #
-#     snakemake --profile workflow/profiles/default                          # full (config/config.yaml)
-#     snakemake --profile workflow/profiles/default --configfile config/ci.yaml   # quick check
-#     snakemake --profile workflow/profiles/default check                    # compare with the paper
+#     snakemake                          # full (config/config.yaml)
+#     snakemake --configfile config/ci.yaml   # quick check
+#     snakemake check                    # compare with the paper
 #
 # Targets and keys: config/README.md.  The rules are in workflow/rules/*.smk, the thin scripts in
 # workflow/scripts/, all computation in the `arhc` package.

@@ -1,5 +1,7 @@
 """Command line: ``arhc run`` simulates one (scenario, setting, seed); ``arhc fig4`` writes Figure 4.
 
+``arhc --version`` prints the package version; ``arhc run --help`` lists every scenario and setting.
+
 Bad input (unknown scenario, setting or parameter, negative seed) exits with status 2 and a
 message naming it, and writes no output file.
 """
@@ -13,7 +15,7 @@ import sys
 from pathlib import Path
 from typing import NoReturn, Sequence
 
-from . import numerics
+from . import __version__, numerics
 
 # Set before numpy loads: results must not depend on the caller's shell or machine
 # (``missions.run_scenario`` also limits the threads of libraries already loaded, via threadpoolctl).
@@ -24,18 +26,45 @@ import yaml  # noqa: E402
 from .atomic import OutputError, OutputSet, json_writer, npz_writer  # noqa: E402
 
 
-def _parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="arhc", description=__doc__)
-    sub = parser.add_subparsers(dest="command", required=True)
-    run = sub.add_parser("run", help="simulate one (scenario, setting, seed)")
-    run.add_argument("--scenario", required=True)
-    run.add_argument("--setting", required=True)
-    run.add_argument("--seed", type=int, required=True)
-    run.add_argument("--out", type=Path, required=True, help="result JSON")
-    run.add_argument("--trace", type=Path, help="optional trace .npz for the figures")
-    run.add_argument("--params", type=Path, help="YAML mapping of parameter overrides")
-    fig4 = sub.add_parser("fig4", help="write the bearings-only tracking example of Figure 4")
-    fig4.add_argument("--out", type=Path, required=True, help="output folder")
+DESCRIPTION = """\
+arhc run simulates one (scenario, setting, seed) of the reproduction and writes its result JSON
+(and, with --trace, its trace); arhc fig4 writes Figure 4's bearings-only example.  Bad input
+(unknown scenario, setting or parameter, negative seed) exits with status 2, names what is wrong
+and writes no file.  The pipeline (snakemake) runs the whole grid: README.md."""
+
+
+def _scenario_help() -> str:
+    """Every scenario with its settings (imports the scenario registry: asked for by --help only)."""
+    from .sim.missions import SCENARIOS, settings
+
+    return "".join(f"\n  {name:<16} {', '.join(settings(name))}" for name in SCENARIOS)
+
+
+def _parser(list_values: bool = False) -> argparse.ArgumentParser:
+    """The command line; with ``list_values`` the help lists every scenario and its settings."""
+    values = _scenario_help() if list_values else " see arhc run --help"
+    parser = argparse.ArgumentParser(prog="arhc", description=DESCRIPTION)
+    parser.add_argument("--version", action="version", version=f"arhc {__version__}")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="{run,fig4}")
+    run = sub.add_parser(
+        "run",
+        help="simulate one (scenario, setting, seed)",
+        description="Simulate one (scenario, setting, seed) and write its result JSON; on success print one\n"
+        "line: the output file, the legs that reached their goal and the cost.",
+        epilog=f"scenarios (--scenario) and their settings (--setting):{values}",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    run.add_argument("--scenario", required=True, metavar="NAME", help="the mission (listed below)")
+    run.add_argument("--setting", required=True, metavar="NAME", help="a setting of that scenario (listed below): "
+                     "Table 2's horizons for the forest scenarios, Table 6's cases for intercept")  # fmt: skip
+    run.add_argument("--seed", type=int, required=True, metavar="N", help="seed of every random stream of the run, an integer >= 0")
+    run.add_argument("--out", type=Path, required=True, metavar="FILE", help="result JSON to write (its folder is created)")
+    run.add_argument("--trace", type=Path, metavar="FILE", help="also write the run's trace (.npz) for the figures")
+    run.add_argument("--params", type=Path, metavar="FILE", help="YAML mapping of parameter overrides (keys and "
+                     "allowed values: the scenario's defaults in the result's params; a bad key or value exits 2)")  # fmt: skip
+    fig4 = sub.add_parser("fig4", help="write the bearings-only tracking example of Figure 4",
+                          description="Write Figure 4's data (fig04.csv, fig04_cap.json) and the figure (fig04.png).")  # fmt: skip
+    fig4.add_argument("--out", type=Path, required=True, metavar="FOLDER", help="output folder (created)")
     return parser
 
 
@@ -62,7 +91,8 @@ def _raise_if_interrupted() -> None:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    args = _parser().parse_args(argv)
+    arguments = sys.argv[1:] if argv is None else list(argv)
+    args = _parser(list_values=any(a in ("-h", "--help") for a in arguments)).parse_args(arguments)
     _RECEIVED.clear()
     previous = {signum: signal.signal(signum, _on_signal) for signum in (signal.SIGTERM, signal.SIGINT)}
     try:
@@ -121,7 +151,16 @@ def _run(args: argparse.Namespace) -> int:
     except BaseException:
         outputs.discard()
         raise
+    print(summary_line(args.out, run.result["legs"]))
     return 0
+
+
+def summary_line(path: Path, legs: Sequence[dict]) -> str:
+    """``<path>: legs reached 2/2 (there, back), cost 6.60e+04 + 6.89e+04``: the one line of a run."""
+    reached = [leg["name"] for leg in legs if leg.get("reached")]
+    names = f" ({', '.join(reached)})" if reached else ""
+    costs = " + ".join("nan" if leg.get("cost") is None else f"{leg['cost']:.4g}" for leg in legs)
+    return f"{path}: legs reached {len(reached)}/{len(legs)}{names}, cost {costs}"
 
 
 def _fig4(out_dir: Path) -> int:

@@ -1,7 +1,7 @@
 # Quick end-to-end check of the whole pipeline (every scenario and setting, every table, figure
 # and claim) in a few minutes on 2 cores:
-#   snakemake --profile workflow/profiles/default --configfile config/ci.yaml
-#   snakemake --profile workflow/profiles/default check --configfile config/ci.yaml   (target first)
+#   snakemake --configfile config/ci.yaml
+#   snakemake check --configfile config/ci.yaml   (target first)
 # Snakemake merges this file over config/config.yaml (mappings key by key, lists and scalars
 # replaced), so every scenario and setting of the full configuration runs, with 2 seeds.
 # Two seeds make every statistic noisy: most claims come out "inconclusive" and the tolerance

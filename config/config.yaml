@@ -1,5 +1,5 @@
 # Full reproduction of the paper's Sec. V (Tables 1-6, Figures 4-13).
-# `snakemake --profile workflow/profiles/default` runs it; config/README.md explains every key.
+# `snakemake` runs it; config/README.md explains every key.
 # Validated against workflow/schemas/config.schema.yaml before any job runs.
 
 # Title of the report (config/ci.yaml overrides it).

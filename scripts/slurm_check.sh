@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Real-SLURM check of workflow/profiles/slurm: start a one-node SLURM on this machine, run a small
+# Real-SLURM check of profiles/slurm: start a one-node SLURM on this machine, run a small
 # target of config/ci.yaml through the profile in a scratch copy of the tracked files, and compare
 # its results with the committed full run's, row by row (runs are deterministic, so they must be
 # equal; scripts/same_as_committed.py).  The cluster's key, state and logs live in a temporary
@@ -60,7 +60,7 @@ daemon munged -F --key-file="$tmp/munge.key" --socket="$tmp/munge.sock" --pid-fi
   --seed-file="$tmp/munge.seed" --log-file="$tmp/munged.log"
 timeout 10 bash -c "until [ -S '$tmp/munge.sock' ]; do sleep 0.2; done"
 
-partition=$(python -c 'import yaml; print(yaml.safe_load(open("workflow/profiles/slurm/config.yaml"))["default-resources"]["slurm_partition"])')
+partition=$(python -c 'import yaml; print(yaml.safe_load(open("profiles/slurm/config.yaml"))["default-resources"]["slurm_partition"])')
 memory=$(slurmd -C | sed -n 's/.*RealMemory=\([0-9]*\).*/\1/p')
 mkdir "$tmp/ctld" "$tmp/d"
 # No accounting (no slurmdbd): what the profile must cope with.  proctrack/linuxproc and
@@ -100,7 +100,7 @@ timeout 60 bash -c 'until sinfo -h -o %t 2>/dev/null | grep -qx idle; do sleep 1
 mkdir "$tmp/slurm"
 git ls-files -z | xargs -0 cp --parents -t "$tmp/slurm"
 echo "seeds: {first: 0, count: 1}" >"$tmp/one-seed.yaml"
-(cd "$tmp/slurm" && timeout --foreground -k 10 300 snakemake --profile workflow/profiles/slurm "$target" \
+(cd "$tmp/slurm" && timeout --foreground -k 10 300 snakemake --workflow-profile none --profile profiles/slurm "$target" \
   --slurm-init-seconds-before-status-checks=5 --configfile config/ci.yaml "$tmp/one-seed.yaml")
 jobs=$(squeue -h -t COMPLETED -o %i | wc -l)   # finished jobs stay listed for MinJobAge (300 s)
 [ "$jobs" = 5 ] || { echo "$jobs jobs ran through SLURM, not the 4 simulations and their aggregate"; exit 1; }

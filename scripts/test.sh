@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 export PATH="$PWD/.venv/bin:$PATH"
 pytest -q -n auto "$@"   # pytest-xdist: one worker per core
-snakemake --profile workflow/profiles/default --forceall --configfile config/ci.yaml
+snakemake --forceall --configfile config/ci.yaml
 # runs are deterministic: the re-simulated seeds must equal the committed full run's exactly
 python scripts/same_as_committed.py output/ci/report/data report/data
 echo "small pipeline: OK (output/ci/report/index.md)"

@@ -270,7 +270,7 @@ def tables_section(tables: Sequence[str | Path]) -> str:
 
 
 def figures_section(figures: Sequence[str | Path], index_dir: Path) -> str:
-    out = ["## Figures 4-13\n", "Rebuild one with e.g. `snakemake --profile workflow/profiles/default report/figures/fig06.png`.\n"]
+    out = ["## Figures 4-13\n", "Rebuild one with e.g. `snakemake report/figures/fig06.png`.\n"]
     for path in map(Path, figures):
         relative = os.path.relpath(path, index_dir)
         figure = FIGURES[path.stem]
@@ -442,7 +442,7 @@ def write_index(
         answer_markdown(claims_frame, cells_frame, readings_frame),
         "Frew, Langelaan & Joo, *Adaptive Planning Horizon Based on Information Velocity for "
         f"Vision-Based Navigation*, Sec. V.  Generated {generated} by the Snakemake pipeline "
-        "(`snakemake --profile workflow/profiles/default`); every number below is computed from "
+        "(`snakemake`); every number below is computed from "
         "the simulation results in `results/`.\n",
         claims_section(claims_frame),
         inert_terms_section(tables),

@@ -2,6 +2,7 @@
 # runs in the project's venv instead).  The direct dependencies of pyproject.toml, pinned the
 # same way (requirements.lock pins the whole environment); the `arhc` package itself is imported
 # from this checkout (the Snakefile puts the repository root on PYTHONPATH for every job).
+# Untested here: this machine has no conda (tests/test_pins.py only checks the pins agree with pyproject.toml).
 channels:
   - conda-forge
   - nodefaults

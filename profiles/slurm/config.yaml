@@ -1,4 +1,4 @@
-# SLURM cluster: snakemake --profile workflow/profiles/slurm [--configfile ...] [target]
+# SLURM cluster: snakemake --workflow-profile none --profile profiles/slurm [--configfile ...] [target]
 # Needs snakemake-executor-plugin-slurm (pip install -e '.[slurm]'); see README.md here.
 executor: slurm
 jobs: 100                  # jobs queued at once

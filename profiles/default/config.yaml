@@ -1,6 +1,6 @@
-# Local run on this machine: snakemake --profile workflow/profiles/default [--configfile ...] [target]
+# Local run on this machine: snakemake [--configfile ...] [target]
 # Jobs get one BLAS/OpenMP/numba thread each (set by the Snakefile), so `cores` jobs fill `cores` cores.
-cores: 2
+cores: all                 # every core of the machine (`-j N` or `--cores N` on the command line to share it)
 scheduler: greedy          # the ILP scheduler spends minutes on ~300 short jobs; greedy is instant
 # Snakemake 9.27 re-plans once per rate-limit window for every job finished so far (each wake-up
 # arms one more timer; snakemake/snakemake#3744), so with the default 100/1s its own process took
