@@ -134,11 +134,43 @@ def test_missing_data_is_not_evaluated() -> None:
 
 def test_between_needs_every_test() -> None:
     base = np.linspace(10, 20, 30)
-    kind = claims.Order("nav-fixed", "comp_s", ("there",), (("Short", "Adapt1"), ("Adapt1", "Long")))
-    inside = Evidence(frame(paired_legs("nav-fixed", {"Short": base, "Adapt1": base + 1, "Long": base + 2}, "comp_s")), PAPER)
-    above = Evidence(frame(paired_legs("nav-fixed", {"Short": base, "Adapt1": base + 3, "Long": base + 2}, "comp_s")), PAPER)
+    kind = claims.Order("nav-fixed", "stage_evaluations", ("there",), (("Short", "Adapt1"), ("Adapt1", "Long")))
+    inside = Evidence(frame(paired_legs("nav-fixed", {"Short": base, "Adapt1": base + 1, "Long": base + 2}, "stage_evaluations")), PAPER)
+    above = Evidence(frame(paired_legs("nav-fixed", {"Short": base, "Adapt1": base + 3, "Long": base + 2}, "stage_evaluations")), PAPER)
     assert verdict_of(kind, inside) == HOLDS
     assert verdict_of(kind, above) == FAILS
+
+
+@pytest.mark.parametrize(("metric", "role"), [("comp_s", claims.TIMING), ("run_comp_s", claims.TIMING), ("wall_s", claims.TIMING),
+                                              ("planner_cpu_s", claims.TIMING), ("stage_evaluations", claims.DECIDES),
+                                              ("cost", claims.DECIDES), ("mean_horizon_s", claims.DECIDES)])
+def test_a_test_of_cpu_or_wall_seconds_is_timing(metric, role) -> None:
+    assert claims.role_of(metric) == role
+    ev = Evidence(frame(paired_legs("nav-fixed", {"Short": [1.0, 2.0], "Long": [3.0, 4.0]}, metric)), PAPER)
+    (test,) = claims.Order("nav-fixed", metric, ("there",), (("Short", "Long"),)).tests(ev, THRESHOLDS)
+    assert test.role == role
+
+
+def test_timing_never_decides_a_claim() -> None:
+    """CPU seconds that contradict the work count change no verdict; a claim on timing alone is not evaluated."""
+    base = np.linspace(10, 20, 30)
+    work = frame(paired_legs("nav-fixed", {"Short": base, "Long": base + 2}, "stage_evaluations"))
+    seconds = frame(paired_legs("nav-fixed", {"Short": base + 5, "Long": base}, "comp_s"))  # the reverse order, in seconds
+    ev = Evidence(work.assign(comp_s=seconds["comp_s"]), PAPER)
+    work, cpu = (claims.Order("nav-fixed", m, ("there",), (("Short", "Long"),)) for m in ("stage_evaluations", "comp_s"))
+    both = claims.Joint(((claims.DECIDES, work), (claims.SHOWN, cpu)))
+    result = claims.evaluate(ev, BOOT, [claim_of(both)], **THRESHOLDS)
+    tests = result[result.level == "test"]
+    assert tests.role.tolist() == [claims.DECIDES, claims.TIMING]  # shown, but a timing test stays timing
+    assert tests.verdict.tolist() == [HOLDS, FAILS]
+    (claim,) = result[result.level == "claim"].to_dict("records")
+    assert claim["verdict"] == HOLDS and claim["n"] == 30
+    assert claim["evidence"].endswith("not deciding: 1 timing (CPU s)")
+    assert verdict_of(cpu, ev) == NOT_EVALUATED
+    shown = claims.Joint(((claims.DECIDES, work), (claims.SHOWN, claims.Order("nav-fixed", "stage_evaluations", ("there",), (("Long", "Short"),)))))
+    shown_result = claims.evaluate(ev, BOOT, [claim_of(shown)], **THRESHOLDS)
+    assert shown_result[shown_result.level == "test"].role.tolist() == [claims.DECIDES, claims.SHOWN]
+    assert shown_result[shown_result.level == "claim"].verdict.iloc[0] == HOLDS  # the shown test fails, and does not decide
 
 
 def effect_legs(there: float, back: float, n: int = 30) -> Evidence:
@@ -181,12 +213,13 @@ def test_cross_scenario_and_skew() -> None:
     assert verdict_of(kind, Evidence(frame(rows), PAPER)) == FAILS
 
 
-def test_the_skew_claim_is_judged_on_each_compute_measure() -> None:
-    """CPU seconds skewed by Mahalanobis obstacles, the work counts not: only the CPU-second claim holds."""
+@pytest.mark.parametrize(("skewed_metrics", "expected"), [(("cost", "comp_s"), FAILS), (("cost", "stage_evaluations"), HOLDS)])
+def test_the_skew_claim_is_decided_by_cost_and_stage_evaluations(skewed_metrics, expected) -> None:
+    """Mahalanobis obstacles skew the cost and one compute measure: only stage-evaluations decide for compute."""
     rng = np.random.default_rng(6)
     symmetric = {metric: rng.normal(100.0, 2.0, size=60) for metric in ("cost", "comp_s", "evaluations", "stage_evaluations")}
     skewed = {metric: values.copy() for metric, values in symmetric.items()}
-    for metric in ("cost", "comp_s"):
+    for metric in skewed_metrics:
         skewed[metric][:6] += 80.0
     rows = []
     for scenario, values in (("nav-fixed", symmetric), ("nav-mahalanobis", skewed), ("nav-info", skewed)):
@@ -194,14 +227,13 @@ def test_the_skew_claim_is_judged_on_each_compute_measure() -> None:
             for leg in claims.NAV_LEGS:
                 rows += [{"scenario": scenario, "setting": setting, "seed": seed, "leg": leg, **{m: v[seed] for m, v in values.items()}}
                          for seed in range(60)]  # fmt: skip
-    chosen = [claim for claim in claims.CLAIMS if claim.id.startswith("mahalanobis-outliers-skew")]
+    chosen = [claim for claim in claims.CLAIMS if claim.id == "mahalanobis-outliers-skew"]
     result = claims.evaluate(Evidence(frame(rows), PAPER), BOOT, chosen, **THRESHOLDS)
-    verdicts = result[result.level == "claim"].set_index("claim").verdict.to_dict()
-    assert verdicts == {
-        "mahalanobis-outliers-skew": HOLDS,
-        "mahalanobis-outliers-skew/evaluations": FAILS,
-        "mahalanobis-outliers-skew/stage-evaluations": FAILS,
-    }
+    assert result[result.level == "claim"].verdict.tolist() == [expected]
+    roles = result[result.level == "test"].set_index("test").role
+    assert set(roles[roles.index.str.contains("comp_s")]) == {claims.TIMING}
+    assert set(roles[roles.index.str.contains(" evaluations")]) == {claims.SHOWN}
+    assert set(roles[roles.index.str.contains("stage_evaluations|cost")]) == {claims.DECIDES}
 
 
 def test_threshold_uses_configured_value() -> None:
@@ -378,6 +410,13 @@ def test_every_claim_quotes_the_paper() -> None:
         assert claim.source.startswith("Sec. "), claim.id
         assert claim.statement.strip(), claim.id
         assert claim.quantifier in (claims.ALL, ANY), claim.id
+    quotes = [" ".join(c.quote.split()) for c in claims.CLAIMS]
+    # one claim per sentence: no sentence (nor a clause of it) is quoted by two claims
+    assert [(a, b) for a in quotes for b in quotes if a is not b and a in b] == []
+    headlines = [c for c in claims.CLAIMS if c.headline]
+    assert {c.id for c in headlines} >= {"compute-between-short-and-long", "adaptive-cost-below-fixed", "info-cost-degrades-navigation",
+                                         "intercept-navigation-weight-straightens", "standoff-target-in-view"}
+    assert all(c.cause and not re.search(r"\d{2,}", c.cause) for c in headlines)  # a cause in words, its numbers come from the tests
     identities = [c for c in claims.CLAIMS if c.identity]
     assert {c.id for c in identities} >= {"a-optimality-peaks-at-cap", "information-never-decreases"}
     assert all(c.kind == IDENTITY for c in identities)

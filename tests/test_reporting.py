@@ -41,7 +41,8 @@ def write_sample_index(tmp_path, words: int = 1) -> str:
     claims = pd.DataFrame(
         [
             {"claim": "c1", "level": "claim", "kind": "result", "test": "", "statement": " ".join(["s"] * words), "quote": " ".join(["q"] * words), "source": "Sec. V",
-             "verdict": "holds", "n": 3, "note": "", "evidence": " ".join(["1 test(s): 1 holds"] * words)},
+             "verdict": "holds", "n": 3, "note": "", "evidence": " ".join(["1 test(s): 1 holds"] * words), "headline": True,
+             "cause": "a cause"},
             {"claim": "c1", "level": "test", "kind": "result", "test": "t", "statement": "s", "quote": "q", "source": "Sec. V",
              "estimate": -1.0, "ci_low": -2.0, "ci_high": -0.5, "hypothesis": "< 0", "n": 3, "verdict": "holds", "note": ""},
         ]
@@ -78,6 +79,12 @@ def test_write_index_has_every_section(tmp_path) -> None:
     assert "- an assumption" in text and "| n_trees | 100 | config |" in text
     assert "1 of 1 traced re-runs reproduce" in text
     assert "**Machine.** cores:" in text and "snakemake" in text
+
+
+def test_the_top_of_the_index_answers_whether_the_paper_reproduces(tmp_path) -> None:
+    top = write_sample_index(tmp_path).splitlines()[:30]
+    assert top[2] == "## Does the paper reproduce?"
+    assert any(line.startswith("| ✅ **holds** | “q” (Sec. V; `c1`) | t = -1 [-2, -0.5], want < 0 (n = 3) | – |") for line in top)
 
 
 def test_index_lines_stay_readable(tmp_path) -> None:

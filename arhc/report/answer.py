@@ -66,8 +66,8 @@ def number_of(tests: pd.DataFrame, verdict: str) -> str:
 def readings_that_change(readings: pd.DataFrame | None, claim: str) -> str:
     """The readings of the paper under which the claim's verdict differs from the default's on the
     same seeds, as "<reading>: <verdict> (default <verdict>)"; "none" when no reading changes it."""
-    if readings is None:
-        return ""
+    if readings is None or not (readings["claim"] == claim).any():
+        return ""  # not judged under the readings
     mine = readings[(readings["claim"] == claim) & (readings["default"] != readings["reading"])]
     if mine.empty:
         return "no reading changes it"
@@ -120,7 +120,7 @@ def line(row: dict[str, str], code: Callable[[str], str], emphasis: Callable[[st
     parts = [f"{MARK.get(row['verdict'], '')} {emphasis(row['verdict'])}: “{row['quote']}” ({row['source']}, {code(row['claim'])})",
              f"Decided by {row['number']}."]
     if row["cause"]:
-        parts.append(f"Why: {row['cause']}")
+        parts.append(f"Why: {row['cause']}.")
     if row["reading"]:
         parts.append(f"Readings: {row['reading']}.")
     return " ".join(parts)

@@ -192,7 +192,11 @@ def claims_section(claims: pd.DataFrame) -> str:
         "whole interval violates it; *inconclusive*: the interval straddles the boundary, or the test rests on fewer than "
         "`claims.min_samples` seeds.  A claim holds when all its tests hold and does not hold when any does not (a claim "
         "about *some* case: when any holds, and when none does).  An *identity* is true for any data in the model (the "
-        "reason is given); its tests only check the code.  Definitions: `arhc/report/claims/catalogue.py`.  The table gives "
+        "reason is given); its tests only check the code.  One claim per sentence of the paper: a sentence tested "
+        "in several scenarios or measures is one claim with those as its tests.  Only its *deciding* tests decide "
+        "a claim (for compute: stage-evaluations); tests marked *shown* (another measure of the same quantity) and "
+        "*timing* (CPU seconds, which move with the machine and its load) are reported and never decide.  "
+        "Definitions: `arhc/report/claims/catalogue.py`.  The table gives "
         "the verdicts; the paper's sentence and the evidence of each claim follow it.\n"
     )
 
@@ -216,7 +220,7 @@ def claims_section(claims: pd.DataFrame) -> str:
     tests = tests.assign(
         note=tests["note"].astype(object).where(tests["note"].notna(), ""),
         verdict=tests["verdict"].where(tests["kind"] != IDENTITY, "code check: " + tests["verdict"].astype(str)),
-    )[["claim", "test", "estimate", "ci_low", "ci_high", "hypothesis", "n", "verdict", "note"]]
+    )[["claim", "test", *(["role"] if "role" in tests.columns else []), "estimate", "ci_low", "ci_high", "hypothesis", "n", "verdict", "note"]]
     out.append("\n" + _markdown_table(tests) + "\n</details>\n")
     return "\n".join(out)
 

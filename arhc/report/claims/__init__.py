@@ -35,6 +35,7 @@ from .comparisons import (
     Fig4Cooperative,
     Fig4NeverFalls,
     Fig4VelocityFalls,
+    Joint,
     LegEffectRatio,
     Order,
     PairedLess,
@@ -51,6 +52,7 @@ from .engine import (
     ALL,
     ANY,
     COLUMNS,
+    DECIDES,
     FAILS,
     GOAL_LEGS,
     HOLDS,
@@ -58,6 +60,8 @@ from .engine import (
     INCONCLUSIVE,
     NOT_EVALUATED,
     RESULT,
+    SHOWN,
+    TIMING,
     Claim,
     Comparison,
     Evidence,
@@ -67,6 +71,7 @@ from .engine import (
     combine,
     evidence_line,
     load_traced_runs,
+    role_of,
 )
 from .trace_metrics import (
     aircraft_error,

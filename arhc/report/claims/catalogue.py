@@ -13,6 +13,7 @@ from .comparisons import (
     Fig4Cooperative,
     Fig4NeverFalls,
     Fig4VelocityFalls,
+    Joint,
     LegEffectRatio,
     Order,
     PairedLess,
@@ -25,7 +26,7 @@ from .comparisons import (
     TraceNegative,
     TraceOrder,
 )
-from .engine import ANY, Claim
+from .engine import ANY, DECIDES, SHOWN, Claim
 from .trace_metrics import aircraft_error, horizon_change_out_of_view, relative_error, target_error, total_turn_rad
 
 NAV_LEGS = ("there", "back")
@@ -41,19 +42,24 @@ def _between(scenario: str, metric: str = "comp_s") -> Order:
     return Order(scenario, metric, NAV_LEGS, tuple(p for a in ADAPTIVE for p in (("Short", a), (a, "Long"))))
 
 
-_BETWEEN_QUOTES = {  # scenario -> (quote, source)
-    "nav-fixed": (
-        ("As expected, the short planning horizon uses the least amount of total processing, the long horizon uses the "
-         "most, and the adaptive approach falls between the two."),
-        "Sec. V.A.1, Fig. 6",
-    ),
-    "nav-mahalanobis": ("The computational times vary as expected across the different planning horizons", "Sec. V.A.2, Fig. 7"),
-    "nav-info": (
-        ("Like the previous two cases, the computational effort using the adaptive control horizon falls between the "
-         "short and long horizons."),
-        "Sec. V.A.3, Fig. 8",
-    ),
-}  # fmt: skip
+#: The role of each measure of compute in the compute claims: the work counted in stage-evaluations
+#: decides (evaluations x stages, the measure that corresponds to the paper's Matlab seconds,
+#: docs/readings.md#compute-counted); cost-function evaluations are shown beside it; CPU seconds
+#: are shown too, and are timing (engine.role_of): they never decide.
+MEASURE_ROLES = {"stage_evaluations": DECIDES, "evaluations": SHOWN, "comp_s": SHOWN}
+_MEASURE_WORDS = "; ".join(
+    f"{m.words} ({'deciding' if MEASURE_ROLES[m.metric] == DECIDES else 'shown'})" for m in COMPUTE_MEASURES
+)
+_BETWEEN_QUOTE = (
+    "As expected, the short planning horizon uses the least amount of total processing, the long horizon uses the "
+    "most, and the adaptive approach falls between the two."
+)
+#: The same sentence restated for the other navigation scenarios: its tests there, not new claims.
+_BETWEEN_RESTATED = {
+    "nav-mahalanobis": "The computational times vary as expected across the different planning horizons (Sec. V.A.2)",
+    "nav-info": "Like the previous two cases, the computational effort using the adaptive control horizon falls between "
+    "the short and long horizons (Sec. V.A.3)",
+}
 _COOPERATIVE_QUOTE = (
     "Likewise, for a given optimality criterion information is gained at a faster rate for cooperative estimation "
     "compared to the single-vehicle case."
@@ -72,28 +78,16 @@ CLAIMS: tuple[Claim, ...] = (
         "lambda_min never decrease when one is added",
     ),
     Claim(
-        "cooperative-faster/A",
-        "Fig. 4: the cooperative A-optimality velocity is at least the single-UAV one at every time.",
+        "cooperative-faster",
+        "Fig. 4: for each criterion (D, A, E) the cooperative information velocity is at least the single-UAV one at "
+        "every time.  For A and D this is an identity of the model (A: the velocity is a sum over UAVs of "
+        "1/(r^2 sigma^2), which a second UAV only adds to; D: in 2-D a bearing term b b' raises det(I) by b' adj(I) b, "
+        "and adj(I) = trace(I) 1 - I grows with I); for E it is a result.",
         _COOPERATIVE_QUOTE,
         "Sec. III, Fig. 4",
-        Fig4Cooperative(("A",)),
-        identity="the A-velocity is the sum over UAVs of 1/(r^2 sigma^2): the second UAV only adds to it",
-    ),
-    Claim(
-        "cooperative-faster/D",
-        "Fig. 4: the cooperative D-optimality velocity is at least the single-UAV one at every time.",
-        _COOPERATIVE_QUOTE,
-        "Sec. III, Fig. 4",
-        Fig4Cooperative(("D",)),
-        identity="in 2-D a bearing term b b' raises det(I) by b' adj(I) b, and adj(I) = trace(I) 1 - I grows with I: "
-        "more information (a second UAV) never slows it",
-    ),
-    Claim(
-        "cooperative-faster/E",
-        "Fig. 4: the cooperative E-optimality velocity is at least the single-UAV one at every time.",
-        _COOPERATIVE_QUOTE,
-        "Sec. III, Fig. 4",
-        Fig4Cooperative(("E",)),
+        Fig4Cooperative(CRITERIA),
+        cause="E-optimality's velocity is the rate of the smallest eigenvalue of the information, which is not monotone "
+        "in the information: the cooperative lambda_min stays above the single UAV's, but can grow more slowly at times",
     ),
     Claim(
         "information-rates-peak-at-cap",
@@ -102,6 +96,10 @@ CLAIMS: tuple[Claim, ...] = (
         "In every case the information velocity and acceleration peak when the vehicles are at or just past the closest approach point",
         "Sec. III, Fig. 4",
         PeakAtCap(CRITERIA, ("velocity", "acceleration"), after="peak_just_past_s"),
+        headline=True,
+        cause="only the A-optimality velocity peaks at CAP, and that is an identity of the model (a sum of 1/(r^2 "
+        "sigma^2), largest at minimum range); the D and E velocities weigh the information already gathered and "
+        "peak well after CAP, and the accelerations peak away from it",
     ),
     Claim(
         "information-velocity-falls",
@@ -119,17 +117,18 @@ CLAIMS: tuple[Claim, ...] = (
         PeakAtCap(("A",)),
         identity="the A-velocity is the sum over UAVs of 1/(r^2 sigma^2): it peaks at minimum range, whatever the prior",
     ),
-    *(
-        Claim(
-            f"compute-between-short-and-long/{scenario}{suffix}",
-            f"{scenario}: the compute of each adaptive setting falls between Short and Long, on both legs; compute "
-            f"in {words}.",
-            quote,
-            source,
-            _between(scenario, metric),
-        )
-        for scenario, (quote, source) in _BETWEEN_QUOTES.items()
-        for metric, _, suffix, words in COMPUTE_MEASURES
+    Claim(
+        "compute-between-short-and-long",
+        "nav-fixed, nav-mahalanobis and nav-info (the sentence is restated for the other two: "
+        + "; ".join(f"“{q}”" for q in _BETWEEN_RESTATED.values())
+        + "): the compute of each adaptive setting falls between Short's and Long's, on both legs; compute in "
+        + _MEASURE_WORDS + ".",
+        _BETWEEN_QUOTE,
+        "Sec. V.A.1-3, Figs. 6-8",
+        Joint(tuple((MEASURE_ROLES[m.metric], _between(scenario, m.metric)) for m in COMPUTE_MEASURES for scenario in NAVIGATION)),
+        headline=True,
+        cause="Short is the cheapest, as in the paper, but Adapt0-2 spend more stage-evaluations than Long: they re-plan "
+        "more often than Long (run summaries: replans), which outweighs their shorter mean horizon",
     ),
     Claim(
         "long-cost-below-short",
@@ -137,6 +136,9 @@ CLAIMS: tuple[Claim, ...] = (
         "Likewise, the long horizon achieves a better (lower) final cost than the short horizon.",
         "Sec. V.A.1, Fig. 6",
         Order("nav-fixed", "cost", NAV_LEGS, (("Long", "Short"),)),
+        headline=True,
+        cause="on the return leg the difference is small against the spread of the return cost over forests, whose "
+        "turn-around at the goal varies from run to run",
     ),
     Claim(
         "adaptive-cost-below-fixed",
@@ -144,6 +146,9 @@ CLAIMS: tuple[Claim, ...] = (
         "Surprisingly, the adaptive horizon achieves a better final cost than either fixed horizon.",
         "Sec. V.A.1, Fig. 6, Sec. VI",
         Order("nav-fixed", "cost", NAV_LEGS, tuple(p for a in ADAPTIVE for p in ((a, "Short"), (a, "Long")))),
+        headline=True,
+        cause="outbound, Long is cheaper than Adapt1-3, plausibly because the leg is a near-straight flight, where the "
+        "longest horizon plans the straightest path; on the return leg the differences lie within the spread over forests",
     ),
     Claim(
         "adaptive-effect-tenfold-on-return",
@@ -175,19 +180,19 @@ CLAIMS: tuple[Claim, ...] = (
         "Sec. V.A.2, Fig. 7",
         CrossScenario("cost", NAV_LEGS, FOREST_SETTINGS, "nav-mahalanobis", "nav-fixed"),
     ),
-    # One claim per compute measure, as for compute-between-short-and-long: judged on CPU seconds
-    # alone, this verdict moved between two runs whose results agreed to the bit.
-    *(
-        Claim(
-            f"mahalanobis-outliers-skew{suffix}",
-            "Cost and compute are more skewed (mean-median gap) with Mahalanobis obstacles, with and without the "
-            f"information cost, than with fixed-radius ones; compute in {words}.",
-            "The presence of outliers due to this backtracking behavior skews the resulting distributions of computational "
-            "time and final trajectory cost.",
-            "Sec. V.A.2-3, Figs. 7-8",
-            SkewGap(("cost", metric), NAV_LEGS, FOREST_SETTINGS, ("nav-mahalanobis", "nav-info"), "nav-fixed"),
-        )
-        for metric, _, suffix, words in COMPUTE_MEASURES
+    Claim(
+        "mahalanobis-outliers-skew",
+        "Cost and compute are more skewed (mean-median gap) with Mahalanobis obstacles, with and without the "
+        f"information cost, than with fixed-radius ones; compute in {_MEASURE_WORDS}.",
+        "The presence of outliers due to this backtracking behavior skews the resulting distributions of computational "
+        "time and final trajectory cost.",
+        "Sec. V.A.2-3, Figs. 7-8",
+        Joint(tuple(
+            (MEASURE_ROLES[m.metric],
+             SkewGap(("cost", m.metric) if MEASURE_ROLES[m.metric] == DECIDES else (m.metric,), NAV_LEGS, FOREST_SETTINGS,
+                     ("nav-mahalanobis", "nav-info"), "nav-fixed"))
+            for m in COMPUTE_MEASURES
+        )),
     ),
     Claim(
         "mahalanobis-adaptive-not-always-better",
@@ -213,27 +218,24 @@ CLAIMS: tuple[Claim, ...] = (
         "cost is included.",
         "Sec. V.A.3, Table 4",
         CrossScenario("cost", NAV_LEGS, FOREST_SETTINGS, "nav-info", "nav-mahalanobis"),
+        headline=True,
+        cause="candidate cause (config/tolerances.yaml, Table 4): with the first-sight range prior from the detection "
+        "geometry the Mahalanobis ellipses are small from the first epoch, so few dead ends arise and the information "
+        "cost changes the navigation cost little against its spread (a wide Gaussian prior is a reading)",
     ),
     Claim(
-        "exploration-error-monotone",
-        "Exploration traces: the mean landmark position error never rises by more than monotone_rel_tol of its range.",
-        "even though the error in the target locations is decreasing monotonically",
+        "exploration-info-cost-not-monotone-error-monotone",
+        "Exploration: in the traced runs the information cost rises somewhere by more than monotone_rel_tol of its "
+        "range while the mean landmark position error never does; over every seed the final mean landmark error is "
+        "below the initial one (weaker than monotone).",
+        "Surprisingly, this cost is not monotonically decreasing even though the error in the target locations is "
+        "decreasing monotonically.",
         "Sec. V.B, Fig. 10",
-        TraceMonotone("exploration", "mean_error", rises=False),
-    ),
-    Claim(
-        "exploration-error-decreases",
-        "Exploration: the final mean landmark error is below the initial one, each setting (weaker than monotone).",
-        "even though the error in the target locations is decreasing monotonically",
-        "Sec. V.B, Fig. 10",
-        PairedLess("exploration", FOREST_SETTINGS, ("explore", "final_mean_error_m"), ("explore", "initial_mean_error_m")),
-    ),
-    Claim(
-        "exploration-info-cost-non-monotone",
-        "Exploration traces: the information cost rises somewhere by more than monotone_rel_tol of its range.",
-        "Surprisingly, this cost is not monotonically decreasing",
-        "Sec. V.B, Fig. 10",
-        TraceMonotone("exploration", "info_cost", rises=True),
+        Joint((
+            (DECIDES, TraceMonotone("exploration", "info_cost", rises=True)),
+            (DECIDES, TraceMonotone("exploration", "mean_error", rises=False)),
+            (DECIDES, PairedLess("exploration", FOREST_SETTINGS, ("explore", "final_mean_error_m"), ("explore", "initial_mean_error_m"))),
+        )),
     ),
     Claim(
         "intercept-case1-intercepts",
@@ -244,24 +246,22 @@ CLAIMS: tuple[Claim, ...] = (
     ),
     Claim(
         "intercept-navigation-weight-straightens",
-        "Intercept traces: the total |heading change| of the flown path decreases from Case1 to Case2 to Case3 to Case4.",
-        "Increasing the navigation cost straightens the trajectory until it heads straight at the target (Case4)",
-        "Sec. V.C, Fig. 11",
-        TraceOrder("intercept", total_turn_rad, tuple(zip(INTERCEPT_CASES[1:], INTERCEPT_CASES[:-1]))),
-    ),
-    Claim(
-        "intercept-case4-smallest-cap",
-        "Intercept: Case4 has a smaller closest approach than Case1, Case2 and Case3 (Table 6: 0.18 m vs 1.1-5.8 m).",
-        "until it heads straight at the target (Case4)",
-        "Sec. V.C, Table 6",
-        Order("intercept", "cap_m", ("intercept",), tuple(("Case4", case) for case in INTERCEPT_CASES[:-1])),
-    ),
-    Claim(
-        "intercept-case1-lower-covariance",
-        "Intercept: Case1 (information only) ends with a smaller trace(P_rel) of the target than Case4 (Table 6: 34 vs 159 m^2).",
-        "(Case4) with no information gathering maneuvers",
-        "Sec. V.C, Table 6",
-        Order("intercept", "trace_P_final_m2", ("intercept",), (("Case1", "Case4"),)),
+        "Intercept: the total |heading change| of the traced flown paths decreases from Case1 to Case2 to Case3 to "
+        "Case4; Case4 has a smaller closest approach than Case1-3 (Table 6: 0.18 m vs 1.1-5.8 m); Case1 (information "
+        "only) ends with a smaller trace(P_rel) of the target than Case4, which gathers no information (Table 6: 34 vs "
+        "159 m^2).",
+        "Increasing the navigation cost straightens the trajectory until it heads straight at the target (Case4) with no "
+        "information gathering maneuvers.",
+        "Sec. V.C, Fig. 11, Table 6",
+        Joint((
+            (DECIDES, TraceOrder("intercept", total_turn_rad, tuple(zip(INTERCEPT_CASES[1:], INTERCEPT_CASES[:-1])))),
+            (DECIDES, Order("intercept", "cap_m", ("intercept",), tuple(("Case4", case) for case in INTERCEPT_CASES[:-1]))),
+            (DECIDES, Order("intercept", "trace_P_final_m2", ("intercept",), (("Case1", "Case4"),))),
+        )),
+        headline=True,
+        cause="Cases 2-4 fly nearly the same path: the information term is orders of magnitude below the navigation "
+        "term for every W_nav0 > 0 (tests/test_intercept.py measures it), so Case4 cannot intercept more closely than "
+        "Cases 2 and 3",
     ),
     Claim(
         "intercept-absolute-errors-diverge",
@@ -283,6 +283,10 @@ CLAIMS: tuple[Claim, ...] = (
         "use of the information cost still keeps the target in view most of the time",
         "Sec. V.D, Fig. 12",
         Threshold("standoff", "Adapt", "standoff", "in_view_fraction", "mean", "in_view_majority", below=False),
+        headline=True,
+        cause="the camera's field of view does not enter the planning (as in the paper), so only the information cost "
+        "keeps the target in view; how long it does depends on the standoff geometry (radius, speed), which the paper "
+        "leaves unstated and the readings sweep",
     ),
     Claim(
         "standoff-horizon-short-early-long-late",

@@ -8,13 +8,13 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import pandas as pd
 from numpy.typing import NDArray
 
-from .engine import Evidence, Hypothesis, Statistic, Test, TracedRun
+from .engine import DECIDES, TIMING, Comparison, Evidence, Hypothesis, Statistic, Test, TracedRun, role_of
 from .trace_metrics import largest_rise
 
 FIG4_CASES = ("single", "cooperative")
@@ -69,6 +69,7 @@ class Order:
                 _matrix(ev.paired([(self.scenario, a, leg, self.metric), (self.scenario, b, leg, self.metric)])),
                 _difference_of_means,
                 Hypothesis(upper=0.0),
+                role=role_of(self.metric),
             )
             for leg in self.legs
             for a, b in self.pairs
@@ -97,6 +98,7 @@ class PairedLess:
                 _matrix(ev.paired([(self.scenario, setting, low_leg, low_metric), (self.scenario, setting, high_leg, high_metric)])),
                 _difference_of_means,
                 Hypothesis(upper=0.0),
+                role=role_of(low_metric, high_metric),
             )
             for setting in self.settings
         ]
@@ -138,12 +140,14 @@ class LegEffectRatio:
         paper = self._paper_effect(ev, self.large) / self._paper_effect(ev, self.small)
         effect_name = f"{self.metric} of {', '.join(self.reference)} minus {', '.join(self.treated)}"
         return [
-            Test(f"{self.scenario} {self.large}: {effect_name} (mean)", data, lambda s: effect(s, 1), Hypothesis(lower=0.0)),
+            Test(f"{self.scenario} {self.large}: {effect_name} (mean)", data, lambda s: effect(s, 1), Hypothesis(lower=0.0),
+                 role=role_of(self.metric)),
             Test(
                 f"{self.scenario}: that effect {self.large} - {factor:g} x {self.small} (paper's ratio {paper:.3g})",
                 data,
                 lambda s: effect(s, 1) - factor * effect(s, 0),
                 Hypothesis(lower=0.0),
+                role=role_of(self.metric),
             ),
         ]
 
@@ -173,6 +177,7 @@ class CrossScenario:
                     _matrix(ev.paired(columns)),
                     statistic,
                     Hypothesis(lower=0.0),
+                    role=role_of(self.metric),
                 )
             )
         return tests
@@ -201,6 +206,7 @@ class SkewGap:
                             _matrix(ev.paired(columns)),
                             _skew_gap(k),
                             Hypothesis(lower=0.0),
+                            role=role_of(metric),
                         )
                     )
         return tests
@@ -227,6 +233,7 @@ class Threshold:
                 _matrix(ev.paired([(self.scenario, self.setting, self.leg, self.metric)])),
                 _median if self.statistic == "median" else _mean,
                 hypothesis,
+                role=role_of(self.metric),
             )
         ]
 
@@ -454,3 +461,23 @@ class Fig4Cooperative:
             tests.append(_fixed(f"Fig. 4 {criterion}: min over time of (cooperative - single velocity) / peak single velocity", gap,
                                 Hypothesis(lower=-th["monotone_rel_tol"])))
         return tests
+
+
+# -- several comparisons as one claim's ---------------------------------------------------------
+@dataclass(frozen=True)
+class Joint:
+    """The tests of several comparisons as those of one claim: the cases of one sentence of the paper.
+
+    ``parts`` are ``(role, comparison)`` pairs.  ``DECIDES`` keeps each test's own role, ``SHOWN``
+    makes the part's tests shown (another measure of the same quantity); a timing test stays
+    timing either way.
+    """
+
+    parts: tuple[tuple[str, Comparison], ...]
+
+    def tests(self, ev: Evidence, th: Mapping[str, float]) -> list[Test]:
+        return [
+            test if role == DECIDES or test.role == TIMING else replace(test, role=role)
+            for role, comparison in self.parts
+            for test in comparison.tests(ev, th)
+        ]

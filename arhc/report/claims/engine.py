@@ -13,9 +13,21 @@ same forest stays paired across settings and scenarios), and an interval hypothe
   ``min_samples`` seeds (a percentile bootstrap of 2 seeds is no evidence either way),
 * is **not evaluated** when the data it needs were not produced.
 
-A claim holds when all its tests hold, does not hold when any test does not, and is
+A claim holds when all its *deciding* tests hold, does not hold when any does not, and is
 inconclusive otherwise (a claim quantified over "some" case, such as "not always better",
-holds when any test holds and does not hold when every test does not).
+holds when any test holds and does not hold when every test does not).  Every test has a role:
+
+* **decides**: the default;
+* **shown**: another measure of the same quantity, reported beside the deciding one (e.g.
+  cost-function evaluations beside stage-evaluations, the measure that stands for the paper's
+  Matlab seconds);
+* **timing**: a test of CPU or wall seconds (``arhc.run_result.is_timing``), which move with the
+  machine and its load: computed and reported, never deciding a verdict or the tally.  The role
+  follows from the metric a test reads (:func:`role_of`), so no claim is decided by timing by
+  mistake.
+
+One claim per sentence of the paper: a sentence tested in several scenarios, criteria or
+measures is one claim whose tests are those cases (``comparisons.Joint``).
 
 Some statements of the paper are **identities** of the model: true for any data, e.g. the
 A-optimality information velocity is a sum of ``1 / (r^2 sigma^2)`` and so peaks at minimum
@@ -40,16 +52,17 @@ import yaml
 from numpy.typing import NDArray
 
 from arhc.report.statistics import Bootstrap, format_number
-from arhc.run_result import load_run, load_trace
+from arhc.run_result import is_timing, load_run, load_trace
 from arhc.sim.bearings_only import read_cap_times
 
 HOLDS, FAILS, INCONCLUSIVE, NOT_EVALUATED = "holds", "does not hold", "inconclusive", "not evaluated"
 IDENTITY = "identity"  # the verdict of a claim that is an identity of the model (not a result)
 RESULT = "result"  # the kind of every other claim
 ALL, ANY = "all", "any"  # a claim about every case, or about some case
+DECIDES, SHOWN, TIMING = "decides", "shown", "timing"  # roles of a test (module docstring)
 COLUMNS = [
-    "claim", "level", "kind", "test", "statement", "quote", "source",
-    "estimate", "ci_low", "ci_high", "hypothesis", "n", "verdict", "note", "evidence",
+    "claim", "level", "kind", "test", "role", "statement", "quote", "source",
+    "estimate", "ci_low", "ci_high", "hypothesis", "n", "verdict", "note", "evidence", "headline", "cause",
 ]  # fmt: skip
 
 Statistic = Callable[[NDArray[np.float64]], NDArray[np.float64]]
@@ -194,10 +207,11 @@ class Test:
     statistic: Statistic
     hypothesis: Hypothesis
     resample: bool = True  # False: a deterministic quantity (no sampling over seeds)
+    role: str = DECIDES  # DECIDES, SHOWN or TIMING (module docstring)
 
     def evaluate(self, boot: Bootstrap, min_samples: int = 1) -> dict[str, Any]:
         """Estimate, interval and verdict; fewer than ``min_samples`` resampled rows are inconclusive."""
-        row: dict[str, Any] = {"test": self.name, "hypothesis": str(self.hypothesis), "note": ""}
+        row: dict[str, Any] = {"test": self.name, "role": self.role, "hypothesis": str(self.hypothesis), "note": ""}
         if self.data is None or len(self.data) == 0:
             return {**row, "estimate": math.nan, "ci_low": math.nan, "ci_high": math.nan, "n": 0, "verdict": NOT_EVALUATED, "note": "no data"}
         if self.resample:
@@ -209,6 +223,12 @@ class Test:
             row["note"] = f"n < min_samples {min_samples}; interval alone says: {verdict}"
             verdict = INCONCLUSIVE
         return {**row, "estimate": estimate, "ci_low": low, "ci_high": high, "n": len(self.data), "verdict": verdict}
+
+
+def role_of(*metrics: str) -> str:
+    """TIMING for a test that reads a timing column (CPU or wall seconds, ``run_`` prefixed or
+    not), else DECIDES."""
+    return TIMING if any(is_timing(metric.removeprefix("run_")) for metric in metrics) else DECIDES
 
 
 class Comparison(Protocol):
@@ -231,7 +251,10 @@ class Claim:
     comparison : the tests (``tests(evidence, thresholds) -> list[Test]``).
     identity : empty for a result; otherwise the one-line reason the statement holds for any
         data in the model (its tests then only check the code).
-    quantifier : ``ALL`` (every test must hold) or ``ANY`` (a statement about some case).
+    quantifier : ``ALL`` (every deciding test must hold) or ``ANY`` (a statement about some case).
+    headline : one of the claims that answer "does the paper reproduce?" (``arhc.report.answer``).
+    cause : why the claim does not hold, in words (a mechanism, never a number: the numbers come
+        from the tests); shown beside the verdict when it is not "holds".
     """
 
     id: str
@@ -241,6 +264,8 @@ class Claim:
     comparison: Comparison
     identity: str = ""
     quantifier: str = ALL
+    headline: bool = False
+    cause: str = ""
 
     @property
     def kind(self) -> str:
@@ -267,10 +292,22 @@ _EVIDENCE_LABEL = {HOLDS: "e.g.", FAILS: "fails", INCONCLUSIVE: "open", NOT_EVAL
 
 
 def evidence_line(tests: list[dict[str, Any]], verdict: str, detail_if_holds: bool = True) -> str:
-    """One line: the tally of test verdicts and the first test with the claim's verdict.
+    """One line: the tally of the deciding tests' verdicts and the first deciding test with the
+    claim's verdict, then how many tests are shown or timing (which never decide).
 
     ``detail_if_holds=False`` leaves the test out when every test holds (an identity's check).
     """
+    deciding = [t for t in tests if t.get("role", DECIDES) == DECIDES]
+    others = Counter(t["role"] for t in tests if t.get("role", DECIDES) != DECIDES)
+    line = _deciding_line(deciding, verdict, detail_if_holds)
+    if others:
+        line += "; not deciding: " + ", ".join(
+            f"{others[role]} {words}" for role, words in ((SHOWN, "shown (another measure)"), (TIMING, "timing (CPU s)")) if others[role]
+        )
+    return line
+
+
+def _deciding_line(tests: list[dict[str, Any]], verdict: str, detail_if_holds: bool) -> str:
     if not tests:
         return "no tests"
     counts = Counter(t["verdict"] for t in tests)
@@ -293,14 +330,16 @@ def evidence_line(tests: list[dict[str, Any]], verdict: str, detail_if_holds: bo
 def evaluate(evidence: Evidence, bootstrap: Bootstrap, claims: Iterable[Claim], **thresholds: float) -> pd.DataFrame:
     """One row per test (``level == "test"``) and per claim (``level == "claim"``) with its verdict.
 
-    An identity's claim row has the verdict ``identity``; its tests keep theirs (a check of the
-    code), summarised in the row's ``note`` and ``evidence``.
+    A claim's verdict combines its deciding tests only (role ``DECIDES``), and its ``n`` counts
+    their rows.  An identity's claim row has the verdict ``identity``; its tests keep theirs (a
+    check of the code), summarised in the row's ``note`` and ``evidence``.
     """
     rows = []
     for claim in claims:
         evidence.start_reading()
         tests = [test.evaluate(bootstrap, int(thresholds["min_samples"])) for test in claim.comparison.tests(evidence, thresholds)]
-        checked = combine((t["verdict"] for t in tests), claim.quantifier)
+        deciding = [t for t in tests if t["role"] == DECIDES]
+        checked = combine((t["verdict"] for t in deciding), claim.quantifier)
         common = {"claim": claim.id, "kind": claim.kind, "statement": claim.statement, "quote": claim.quote, "source": claim.source}
         if claim.identity:
             verdict, note = IDENTITY, f"code check: {checked}"
@@ -311,7 +350,8 @@ def evaluate(evidence: Evidence, bootstrap: Bootstrap, claims: Iterable[Claim], 
         if reached < legs:  # a timed-out leg's cost or compute is not that of the mission the claim is about
             note = "; ".join(filter(None, [note, f"over legs not all reached: {reached} of {legs}"]))
             line = f"{line}; over legs that did not all reach their goal: {reached} of {legs} reached"
-        n = sum(t["n"] for t in tests)
-        rows.append({**common, "level": "claim", "test": "", "n": n, "verdict": verdict, "note": note, "evidence": line})
-        rows.extend({**common, "level": "test", **test, "evidence": ""} for test in tests)
+        n = sum(t["n"] for t in deciding)
+        rows.append({**common, "level": "claim", "test": "", "role": "", "n": n, "verdict": verdict, "note": note, "evidence": line,
+                     "headline": claim.headline, "cause": claim.cause})
+        rows.extend({**common, "level": "test", **test, "evidence": "", "headline": "", "cause": ""} for test in tests)
     return pd.DataFrame(rows, columns=COLUMNS)
