@@ -63,7 +63,8 @@ rule default_reading_claims:
     (computed once, not once per reading)."""
     input:
         legs=aggregate_files(SCENARIOS),
-        fig04="results/fig04.csv",
+        fig04=FIG04_DATA,
+        fig04_cap=FIG04_CAP_TIMES,
         paper=repo(config["paper_values"]),
         traces=[path for scenario in SCENARIOS for path in trace_files(scenario, KEPT_TRACE)],
         trace_results=[path for scenario in SCENARIOS for path in trace_files(scenario, KEPT_TRACE_RESULT)],
