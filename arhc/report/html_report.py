@@ -1,9 +1,11 @@
-"""The workflow description of Snakemake's HTML report (``report/workflow.rst``).
+"""The front page and the pages of Snakemake's HTML report (``report/workflow.rst``, ``report/html/``).
 
-``snakemake --report report/report.html`` shows this reStructuredText on its front page, beside the
-figures and tables (each with its caption) that the rules mark for the report.  It is generated
-from the results, never written by hand: the claims' verdicts, every table cell beside the paper's
-value, the cells that do not reproduce the paper (with their reasons) and the re-run check.
+``snakemake --report report/report.html`` shows ``workflow.rst`` on its front page, beside the
+figures and pages (each with its caption) that the rules mark for the report.  The front page is
+short: the answer, the tally and links to the categories.  The claims' verdicts with their
+evidence, the cells that do not reproduce the paper (with their reasons) and Tables 1-6 beside the
+paper are HTML pages of their own, report items in the categories Claims, Deviations and Tables.
+Everything is generated from the results, never written by hand.
 """
 
 from __future__ import annotations
@@ -57,8 +59,6 @@ def claims_section(claims: pd.DataFrame) -> str:
     """Tallies and one row per claim: id, kind, verdict, the paper's sentence and the evidence."""
     summary = claims[claims["level"] == "claim"]
     results = summary[summary["kind"] == RESULT]
-    counts = results["verdict"].value_counts()
-    tally = ", ".join(f"{VERDICT_TEXT[v]}: {int(counts.get(v, 0))}" for v in (HOLDS, FAILS, INCONCLUSIVE, NOT_EVALUATED))
     rows = [
         [
             f"``{row['claim']}``",
@@ -71,7 +71,7 @@ def claims_section(claims: pd.DataFrame) -> str:
     return "\n".join(
         [
             heading("Claims of the paper", "-"),
-            f"**{len(results)} results** ({tally}) and {len(summary) - len(results)} identities of the model "
+            f"**{len(results)} results** ({tally(claims)}) and {len(summary) - len(results)} identities of the model "
             "(true for any data; their tests only check the code).  Each claim is tested on the regenerated data "
             "with a 95 % percentile-bootstrap interval over seeds: it *holds* when the whole interval satisfies "
             "the claim, *does not hold* when the whole interval violates it, and is *inconclusive* otherwise.  "
@@ -133,31 +133,84 @@ def answer_block(claims: pd.DataFrame, cells: pd.DataFrame, readings: pd.DataFra
     return "\n".join(lines) + "\n"
 
 
-def workflow_rst(
-    *,
-    claims: pd.DataFrame,
-    cells: pd.DataFrame,
-    reruns: pd.DataFrame,
-    tables: Sequence[str | Path],
-    config: Mapping[str, Any],
-    readings: pd.DataFrame | None = None,
-) -> str:
-    """The whole description: title, how to read the report, claims, deviations, tables.
+def tally(claims: pd.DataFrame) -> str:
+    """The verdicts of the results (identities of the model aside), e.g. ``"holds: 11, does not hold: 19, ..."``."""
+    summary = claims[claims["level"] == "claim"]
+    counts = summary[summary["kind"] == RESULT]["verdict"].value_counts()
+    return ", ".join(f"{VERDICT_TEXT[v]}: {int(counts.get(v, 0))}" for v in (HOLDS, FAILS, INCONCLUSIVE, NOT_EVALUATED))
 
-    The body is wrapped in Jinja ``raw`` tags: Snakemake renders the description as a Jinja template
-    and the results' text must reach reStructuredText unchanged.
+
+#: The categories of the HTML report, as the front page links them (Snakemake defines a link
+#: target for each category name) and what each holds.
+CATEGORIES = {
+    "Claims": "every claim of the paper with its verdict, the paper's sentence and the evidence",
+    "Deviations": "the table cells that do not reproduce the paper, with their reasons, and the re-run check",
+    "Tables": "Tables 1-6 beside the paper, and every run per scenario",
+    "Figures": "Figures 4-13, each with what it shows, its n and its reading",
+    "Comparison": "every table cell against its tolerance (CSV)",
+}
+
+
+def workflow_rst(
+    *, claims: pd.DataFrame, cells: pd.DataFrame, reruns: pd.DataFrame, config: Mapping[str, Any], readings: pd.DataFrame | None = None
+) -> str:
+    """The front page: title, "Does the paper reproduce?" (:func:`answer_block`), the counts and the links.
+
+    Short on purpose: Snakemake's template centres the front page vertically in the window, so a
+    page taller than the window overflows upwards and its top cannot be reached.  Claims,
+    deviations and tables are report items of their own (:func:`claims_page`,
+    :func:`deviations_page`, :func:`table_page`).  The body is wrapped in Jinja ``raw`` tags:
+    Snakemake renders the description as a Jinja template and the results' text must reach
+    reStructuredText unchanged.
     """
-    title = f"Reproduction report: {config['run_label']}"
-    intro = (
+    summary = claims[(claims["level"] == "claim") & (claims["kind"] == RESULT)]
+    links = "\n".join(f"- `{name}`_: {what}" for name, what in CATEGORIES.items())
+    parts = [
+        heading(f"Reproduction report: {config['run_label']}", "="),
         "Frew, Langelaan & Joo, *Adaptive Planning Horizon Based on Information Velocity for Vision-Based "
-        "Navigation*, Sec. V, regenerated by this workflow.  This page is generated from the results "
-        "(``arhc/report/html_report.py``); the figures and tables, each with its caption, are in the categories "
-        "in the menu; ``report/index.md`` in the repository has the same content as Markdown, with the "
-        "assumptions, effective parameters and job times.\n"
+        "Navigation*, Sec. V, regenerated by this workflow (``report/index.md`` has the same as Markdown).\n",
+    ]
+    parts += [
+        answer_block(claims, cells, readings),
+        f"**{len(summary)} claims** of the paper: {tally(claims)}.  {text(counts_sentence(cells, reruns))}\n",
+        links + "\n",
+    ]
+    return "{% raw %}\n" + "\n".join(parts) + "\n{% endraw %}\n"
+
+
+def html_document(title: str, body_rst: str) -> str:
+    """A standalone HTML page (docutils' HTML5 writer, its stylesheet embedded) of reStructuredText.
+
+    Raises
+    ------
+    docutils.utils.SystemMessage
+        If the reStructuredText has an error or a warning (so a broken table fails the job).
+    """
+    from docutils.core import publish_string  # Snakemake's own dependency; only this writer needs it
+
+    source = heading(title, "=") + "\n" + body_rst
+    return publish_string(
+        source,
+        writer_name="html5",
+        settings_overrides={"output_encoding": "unicode", "halt_level": 2, "report_level": 2, "embed_stylesheet": True},
     )
-    body = "\n".join([heading(title, "="), answer_block(claims, cells, readings), intro, claims_section(claims),
-                      deviations_section(cells, reruns), tables_section(tables)])
-    return "{% raw %}\n" + body + "\n{% endraw %}\n"
+
+
+def claims_page(claims: pd.DataFrame) -> str:
+    """The HTML report's Claims page: :func:`claims_section` as a document."""
+    return html_document("Claims of the paper", claims_section(claims).split("\n", 2)[2])
+
+
+def deviations_page(cells: pd.DataFrame, reruns: pd.DataFrame) -> str:
+    """The HTML report's Deviations page: :func:`deviations_section` as a document."""
+    return html_document("Deviations from the paper", deviations_section(cells, reruns).split("\n", 2)[2])
+
+
+def table_page(table: str | Path) -> str:
+    """One of Tables 1-6 (its CSV) as an HTML page: one row per cell, ours beside the paper's value."""
+    path = Path(table)
+    body = tables_section([path]).split("\n", 2)[2]
+    return html_document(TABLES[path.stem].heading, body.replace(heading(TABLES[path.stem].heading, "~"), "", 1))
 
 
 def write_workflow_rst(
@@ -166,13 +219,20 @@ def write_workflow_rst(
     claims: str | Path,
     cells: str | Path,
     reruns: str | Path,
-    tables: Sequence[str | Path],
     config: Mapping[str, Any],
     readings: str | Path | None = None,
 ) -> None:
-    """Write the workflow description (atomically) from the claims, comparison, table and readings CSVs."""
+    """Write the front page (atomically) from the claims, the comparison and the readings' verdicts."""
     write_text(
         out,
-        workflow_rst(claims=pd.read_csv(claims), cells=pd.read_csv(cells), reruns=pd.read_csv(reruns), tables=tables, config=config,
+        workflow_rst(claims=pd.read_csv(claims), cells=pd.read_csv(cells), reruns=pd.read_csv(reruns), config=config,
                      readings=pd.read_csv(readings) if readings is not None else None),
     )
+
+
+def write_pages(
+    *, claims: str | Path, cells: str | Path, reruns: str | Path, claims_out: str | Path, deviations_out: str | Path
+) -> None:
+    """Write the Claims and Deviations pages of the HTML report (atomically)."""
+    write_text(claims_out, claims_page(pd.read_csv(claims)))
+    write_text(deviations_out, deviations_page(pd.read_csv(cells), pd.read_csv(reruns)))

@@ -20,4 +20,5 @@ dependencies:
       - matplotlib==3.11.2
       - pyyaml==6.0.4
       - snakemake==9.27.1
+      - docutils==0.22.4
       - threadpoolctl==3.8.0

@@ -238,10 +238,15 @@ def figure_options(figure):
 
 
 def figure_report(figure):
-    """Subcategory and labels of one figure in the HTML report."""
+    """Subcategory and label of one figure in the HTML report.
+
+    One label: in a subcategory of two figures Snakemake's report takes a second label whose two
+    values occur once each for a toggle between them, and then cannot open either figure
+    (abstract_results.js: "Cannot read properties of undefined (reading 'mime_type')").
+    """
     spec = manifest.FIGURES[figure]
     scenario = spec.scenario or "bearings-only example"
-    return {"subcategory": scenario, "labels": {"figure": f"Fig. {int(figure[3:])}", "shows": spec.title}}
+    return {"subcategory": scenario, "labels": {"figure": spec.heading}}
 
 
 #: Every trace re-run and the batch result of the same (scenario, setting, seed).
@@ -315,6 +320,9 @@ ALL_PRODUCTS = [
     "report/data/compare/cells.csv",
     "report/data/compare/reruns.csv",
     "report/workflow.rst",
+    "report/html/claims.html",
+    "report/html/deviations.html",
+    *[f"report/html/{table}.html" for table in TABLES],
 ]
 
 

@@ -38,9 +38,8 @@ rule report_index:
 
 
 rule report_description:
-    """report/workflow.rst: front page of `snakemake --report` (claims, deviations, tables beside the paper)."""
+    """report/workflow.rst: the short front page of `snakemake --report` (the answer, the tally, links)."""
     input:
-        tables=expand("report/tables/{table}.csv", table=TABLES),
         claims="report/data/claims.csv",
         cells="report/data/compare/cells.csv",
         reruns="report/data/compare/reruns.csv",
@@ -60,3 +59,60 @@ rule report_description:
         "front page of the HTML report -> {output}"
     script:
         "../scripts/report_rst.py"
+
+
+rule report_pages:
+    """report/html/: the claims and the deviations as pages of the HTML report."""
+    input:
+        claims="report/data/claims.csv",
+        cells="report/data/compare/cells.csv",
+        reruns="report/data/compare/reruns.csv",
+        code=code("report/html_report", "report/manifest", "report/tolerance", "report/answer"),
+    output:
+        claims=report(
+            "report/html/claims.html",
+            caption="../report/claims_page.rst",
+            category="Claims",
+            labels={"file": "every claim: verdict, the paper's sentence, the evidence"},
+        ),
+        deviations=report(
+            "report/html/deviations.html",
+            caption="../report/deviations.rst",
+            category="Deviations",
+            labels={"file": "cells that do not reproduce the paper, with reasons"},
+        ),
+    log:
+        "logs/report_pages.log",
+    conda:
+        CONDA_ENV
+    message:
+        "pages of the HTML report -> report/html/"
+    script:
+        "../scripts/report_pages.py"
+
+
+rule table_page:
+    """report/html/<table>.html: one of Tables 1-6 beside the paper, a page of the HTML report."""
+    input:
+        table="report/tables/{table}.csv",
+        code=code("report/html_report", "report/manifest", "report/tolerance", "report/answer"),
+    output:
+        report(
+            "report/html/{table}.html",
+            caption="../report/table.rst",
+            category="Tables",
+            subcategory="Tables 1-6 beside the paper",
+            labels=lambda wildcards: {"table": manifest.TABLES[wildcards.table].heading},
+        ),
+    log:
+        "logs/report_pages/{table}.log",
+    wildcard_constraints:
+        table=one_of(manifest.TABLES),
+    conda:
+        CONDA_ENV
+    params:
+        heading=lambda wildcards: manifest.TABLES[wildcards.table].heading,
+    message:
+        "page of the HTML report -> {output}"
+    script:
+        "../scripts/table_page.py"

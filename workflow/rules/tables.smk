@@ -11,11 +11,9 @@ rule table:
             "report/tables/{table}.csv",
             caption="../report/table.rst",
             category="Tables",
-            subcategory="Tables 1-6 beside the paper",
-            labels=lambda wildcards: {
-                "table": f"Table {wildcards.table.removeprefix('table')}",
-                "scenarios": ", ".join(manifest.TABLES[wildcards.table].scenarios),
-            },
+            subcategory="Tables 1-6 as CSV",
+            # one label: Snakemake turns a second label into a toggle (abstract_results.js)
+            labels=lambda wildcards: {"table": f"Table {wildcards.table.removeprefix('table')} (CSV)"},
         ),
         md="report/tables/{table}.md",
     log:

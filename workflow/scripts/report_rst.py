@@ -1,4 +1,4 @@
-"""Write the workflow description of Snakemake's HTML report from the claims, comparison and tables."""
+"""Write the front page of Snakemake's HTML report from the claims and the comparison."""
 
 import sys
 
@@ -11,7 +11,6 @@ html_report.write_workflow_rst(
     claims=snakemake.input.claims,
     cells=snakemake.input.cells,
     reruns=snakemake.input.reruns,
-    tables=snakemake.input.tables,
     config=snakemake.params.config,
     readings=snakemake.input.readings,
 )
