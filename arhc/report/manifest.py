@@ -111,10 +111,11 @@ TABLES: Mapping[str, Table] = _by_id(
 _COST_COMPUTE_CAPTION = (
     "Final trajectory cost (dimensionless) versus the planner's work per leg, counted in "
     "stage-evaluations (cost-function evaluations times the plan's stages; a count, the same on "
-    "every machine, where CPU seconds are not; the tables give the CPU seconds), per horizon "
-    "setting, outbound (left) and return (right) legs: filled marker = mean over seeds, error bars = "
-    "95 % bootstrap confidence interval of the mean on both axes, open marker of the same colour and "
-    "shape = median over seeds."
+    "every machine, where CPU seconds are not; the tables give the CPU seconds; ticks in thousands, k, "
+    "and millions, M), per horizon setting, outbound (left) and return (right) legs: filled marker = "
+    "mean over seeds, error bars = 95 % bootstrap confidence interval of the mean on both axes, open "
+    "marker of the same colour and shape = median over seeds.  Each panel's title gives its reading "
+    "and its n."
 )
 
 FIGURES: Mapping[str, Figure] = _by_id(
@@ -133,8 +134,15 @@ FIGURES: Mapping[str, Figure] = _by_id(
         "trace",
         "nav-fixed",
         "Snapshots of one navigation run (fixed-radius obstacles)",
-        "True trees (grey), estimated trees with 3-sigma ellipses, flown path, current plan and "
-        "camera field of view; the planning horizon is in each panel's title.",
+        "Six snapshots: true trees (grey), estimated trees with 3-sigma ellipses, flown and estimated "
+        "paths, current plan and camera field of view; each title gives the horizon T_h of the last "
+        "re-plan.  The strip below draws every re-plan's horizon (return leg shaded; dashed: the "
+        "snapshots) and counts per leg the re-plans a newly seen tree forces to the shortest horizon.  "
+        "With Adapt1's w3 = -0.1 the horizon is the longest, w2 r_sense/u = 1.0 x 50 m / 10 m/s = 5.0 s, "
+        "except at those re-plans (w1 r_sense/u = 1.5 s): eq. 35 would need the trees' uncertainty to "
+        "fall by 1 m/s to shorten it by 0.05 s.  So most snapshots show 5.0 s, and the paper's short "
+        "outbound and long return horizon shows only as more re-plans at a new tree outbound than on "
+        "the return leg (the strip's title).",
     ),
     Figure("fig06", "cost_compute", "nav-fixed", "Navigation with fixed-radius obstacles (nav-fixed)", _COST_COMPUTE_CAPTION),
     Figure(
@@ -149,7 +157,12 @@ FIGURES: Mapping[str, Figure] = _by_id(
         "cost_compute",
         "nav-info",
         "Navigation with information cost, Mahalanobis obstacles (nav-info)",
-        _COST_COMPUTE_CAPTION,
+        _COST_COMPUTE_CAPTION
+        + "  It looks like Fig. 7: nav-info is nav-mahalanobis with the information cost added, and "
+        "under the default first-sight range prior that cost is orders of magnitude below the "
+        "navigation cost, so it changes few plans.  The figure's title gives, per row, how far the "
+        "legs are from the same seeds' legs without it (Fig. 7): the median relative difference of "
+        "the final cost and the share of legs with the same planner work.",
     ),
     Figure(
         "fig09",
@@ -183,14 +196,26 @@ FIGURES: Mapping[str, Figure] = _by_id(
         "trace",
         "standoff",
         "Snapshots of the cooperative standoff run",
-        "Paths of both aircraft and of the moving target, with the cameras' fields of view.",
+        "Four snapshots, each of the same size and scale: paths of both aircraft (triangle: now) and "
+        "of the moving target (square: now), the cameras' fields of view (wedges), the standoff "
+        "circle (dotted) and the target's 3-sigma position ellipse (smaller than the square once the "
+        "target is tracked); positions in metres.",
     ),
     Figure(
         "fig13",
         "trace",
         "standoff",
         "Information cost and planning horizon versus time in the cooperative standoff run",
-        "Information cost (left axis, logarithmic) and planning horizon (right axis) of the traced run.",
+        "Information cost (top, logarithmic) and planning horizon (bottom) of the traced run; shaded: "
+        "the target is in neither camera's view.  Dots: the horizon of every re-plan, triangles those "
+        "at the shortest horizon, w1 r_sense/u = 0.5333 x 100 m / 20 m/s = 2.7 s (2.5 s in 0.5 s "
+        "stages); the line: the horizon in force.  The horizon falls to the shortest at the re-plans "
+        "that the target's coming into a camera's view triggers (Sec. IV's trigger (a); the title "
+        "counts them) and otherwise stays near the longest, w2 r_sense/u = 13.3 s: the "
+        "information-velocity term shortens it by a few seconds only while the initial uncertainty "
+        "falls, and not while the target is out of view (its uncertainty grows too slowly there).  "
+        "So the paper's short start and long steady state show, and its horizon shrinking when the "
+        "target leaves the views shows as a short re-plan when it comes back.",
     ),
 )
 

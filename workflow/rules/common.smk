@@ -420,6 +420,40 @@ def reading_beside(scenario):
     return [f"report/data/readings/{name}/{scenario}/legs.csv"]
 
 
+#: A scenario that is another plus the information cost (Table 4 compares the two): Fig. 8 says
+#: how far its legs are from the same seeds' legs without it.
+WITHOUT_INFORMATION_COST = {"nav-info": "nav-mahalanobis"}
+
+
+def without_info_legs(scenario, reading=False):
+    """Legs of the scenario that is `scenario` without its information cost (default, or under `reading_beside`)."""
+    twin = WITHOUT_INFORMATION_COST.get(scenario)
+    if twin is None or twin not in SCENARIOS:
+        return []
+    return reading_beside(twin) if reading else aggregate_files([twin])
+
+
+def figure_caption(figure):
+    """A figure's caption: the manifest's, then its n and its reading (from the configuration)."""
+    spec = manifest.FIGURES[figure]
+    if spec.kind == "bot":
+        return f"{spec.caption} A computed example (no simulated seeds)."
+    if spec.kind == "trace":
+        run = config["figures"][figure]
+        which = f"{run['setting']}, " if "setting" in run else "every setting, "
+        return f"{spec.caption} One traced run (n = 1): {spec.scenario} {which}seed {run['seed']}, the default reading."
+    seeds = len(scenario_seeds(spec.scenario))
+    out = f"{spec.caption} Upper row: the default reading, n = {seeds} seeds per setting."
+    if reading_beside(spec.scenario):
+        reading = READINGS[config["figures"]["reading_beside"]]
+        changed = ", ".join(f"{key} = {value}" for key, value in reading.params.items())
+        out += (
+            f" Lower row: the reading {reading.name} of the {reading.quantity} ({changed}), n = {len(reading.seeds)} "
+            "seeds per setting (the first seeds of the upper row)."
+        )
+    return out
+
+
 #: Every file the readings add (inputs of `all`).
 READING_PRODUCTS = [
     *[

@@ -48,7 +48,7 @@ rule fig04:
         options={},
         dpi=config["figures"]["dpi"],
         heading=manifest.FIGURES["fig04"].heading,
-        caption=manifest.FIGURES["fig04"].caption,
+        caption=figure_caption("fig04"),
     script:
         "../scripts/figure.py"
 
@@ -58,6 +58,10 @@ rule cost_compute_figure:
     input:
         legs=lambda wildcards: f"report/data/{COST_COMPUTE_FIGURES[wildcards.figure].scenario}/legs.csv",
         reading_legs=lambda wildcards: reading_beside(COST_COMPUTE_FIGURES[wildcards.figure].scenario),
+        without_info_legs=lambda wildcards: without_info_legs(COST_COMPUTE_FIGURES[wildcards.figure].scenario),
+        without_info_reading_legs=lambda wildcards: without_info_legs(
+            COST_COMPUTE_FIGURES[wildcards.figure].scenario, reading=True
+        ),
         code=code("report/figures/cost_compute", "report/figures/common"),
     output:
         report(
@@ -83,7 +87,7 @@ rule cost_compute_figure:
         },
         dpi=config["figures"]["dpi"],
         heading=lambda wildcards: COST_COMPUTE_FIGURES[wildcards.figure].heading,
-        caption=lambda wildcards: COST_COMPUTE_FIGURES[wildcards.figure].caption,
+        caption=lambda wildcards: figure_caption(wildcards.figure),
     script:
         "../scripts/figure.py"
 
@@ -115,7 +119,7 @@ rule trace_figure:
         options=lambda wildcards: figure_options(wildcards.figure),
         dpi=config["figures"]["dpi"],
         heading=lambda wildcards: TRACE_FIGURES[wildcards.figure].heading,
-        caption=lambda wildcards: TRACE_FIGURES[wildcards.figure].caption,
+        caption=lambda wildcards: figure_caption(wildcards.figure),
     script:
         "../scripts/figure.py"
 
