@@ -76,7 +76,7 @@ def claims_section(claims: pd.DataFrame) -> str:
             "with a 95 % percentile-bootstrap interval over seeds: it *holds* when the whole interval satisfies "
             "the claim, *does not hold* when the whole interval violates it, and is *inconclusive* otherwise.  "
             "Every test: ``claims.csv`` in the Claims category; definitions: ``arhc/report/claims/catalogue.py``.\n",
-            list_table(["claim", "kind", "verdict", "the paper says, and the evidence"], rows, widths=[22, 8, 12, 58]),
+            list_table(["claim", "kind", "verdict", "the paper says, and the evidence"], rows, widths=[26, 10, 12, 52]),
         ]
     )
 
@@ -189,11 +189,19 @@ def html_document(title: str, body_rst: str) -> str:
     from docutils.core import publish_string  # Snakemake's own dependency; only this writer needs it
 
     source = heading(title, "=") + "\n" + body_rst
-    return publish_string(
+    page = publish_string(
         source,
-        writer_name="html5",
+        writer="html5",
         settings_overrides={"output_encoding": "unicode", "halt_level": 2, "report_level": 2, "embed_stylesheet": True},
     )
+    return page.replace("</head>", f"<style>{PAGE_STYLE}</style>\n</head>", 1)
+
+
+#: Tables as wide as the page, in the column widths the list-tables give, long words wrapped.
+PAGE_STYLE = (
+    "table { width: 100%; table-layout: fixed; } td, th { overflow-wrap: anywhere; vertical-align: top; } "
+    "td .literal, td .pre { white-space: normal; word-break: break-all; }"
+)
 
 
 def claims_page(claims: pd.DataFrame) -> str:

@@ -60,7 +60,7 @@ def seeds_per_setting(frame: pd.DataFrame) -> str:
     """``"n = 100 seeds per setting"`` (or ``"n = 98-100 ..."`` when the settings differ)."""
     seeds = frame.groupby("setting")["seed"].nunique()
     n = f"{seeds.min()}" if seeds.min() == seeds.max() else f"{seeds.min()}-{seeds.max()}"
-    return f"n = {n} seeds per setting"
+    return f"n = {n} seed{'s' if seeds.max() > 1 else ''} per setting"
 
 
 def paired_difference(legs: pd.DataFrame, without: pd.DataFrame) -> str:
