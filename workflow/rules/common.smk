@@ -436,9 +436,9 @@ def without_info_legs(scenario, reading=False):
 def figure_caption(figure):
     """A figure's caption: the manifest's, then its n and its reading (from the configuration)."""
     spec = manifest.FIGURES[figure]
-    if spec.kind == "bot":
+    if spec.scenario is None:
         return f"{spec.caption} A computed example (no simulated seeds)."
-    if spec.kind == "trace":
+    if figure in TRACE_FIGURES:
         run = config["figures"][figure]
         which = f"{run['setting']}, " if "setting" in run else "every setting, "
         return f"{spec.caption} One traced run (n = 1): {spec.scenario} {which}seed {run['seed']}, the default reading."
