@@ -12,23 +12,49 @@
 import logging
 import os
 
-from snakemake.utils import min_version, validate
+from snakemake.utils import min_version
 
 min_version("9.0")
 
 
+# Every check of the configuration runs here, while parsing, before `workdir:` creates
+# `output_dir`: a refused configuration prints one line naming the file or key (SystemExit: no
+# traceback) and writes nothing (arhc/config.py).
+from arhc import config as config_check
+
+_FULL_CONFIG = os.path.join(workflow.basedir, "config/config.yaml")
+_CLOSEST_READING = os.path.join(workflow.basedir, "config/closest_reading.yaml")
+#: The full configuration: config.yaml and, once `snakemake closest_reading` wrote it, its reading.
+_DEFAULT_CONFIGS = [_FULL_CONFIG] + ([_CLOSEST_READING] if os.path.exists(_CLOSEST_READING) else [])
+
+
+def refuse(error):
+    raise SystemExit(f"Configuration refused: {error}")
+
+
+try:
+    config_check.check_files(_DEFAULT_CONFIGS, overlays=workflow.overwrite_configfiles)
+except config_check.ConfigError as error:
+    refuse(error)
+
+
 # by absolute path: a SLURM job step re-parses this file from inside `output_dir`
-configfile: os.path.join(workflow.basedir, "config/config.yaml")
+configfile: _FULL_CONFIG
 
 
 # The closest reading found by `snakemake closest_reading` (docs/readings.md#the-closest-reading):
 # a `readings` quantity of its own, run beside the others, once the search has written it.
-if os.path.exists(os.path.join(workflow.basedir, "config/closest_reading.yaml")):
+if _CLOSEST_READING in _DEFAULT_CONFIGS:
 
-    configfile: os.path.join(workflow.basedir, "config/closest_reading.yaml")
+    configfile: _CLOSEST_READING
 
 
-validate(config, "workflow/schemas/config.schema.yaml")
+try:
+    config_check.check_schema(config, os.path.join(workflow.basedir, "workflow/schemas/config.schema.yaml"))
+    config_check.check_files([os.path.join(workflow.basedir, config[key]) for key in ("paper_values", "tolerances", "regression_bands")])
+except config_check.ConfigError as error:
+    refuse(error)
+
 
 # Jobs already fill the cores: one BLAS/OpenMP/numba thread each (docs/design.md#seed-blocks-code-inputs-and-threads),
 # and the same kernels on every machine (arhc/numerics.py).  Jobs inherit the environment of
@@ -50,17 +76,28 @@ if not any(isinstance(handler, TimeLeft) for handler in _snakemake_logger.handle
     _snakemake_logger.addHandler(TimeLeft())
 
 
+# Grid, seed blocks and the checks the schema cannot express (refused like the above).
+include: "workflow/rules/common.smk"
+
+
+try:
+    _OUTPUT_FOLDER = config_check.output_folder(
+        config["output_dir"], workflow.basedir, full=config_check.is_full(config, _DEFAULT_CONFIGS)
+    )
+except config_check.ConfigError as error:
+    refuse(error)
+
+
 # Every output goes below `output_dir`; inputs from the repository (code, paper values) are
 # named by absolute path (`repo()` in common.smk).
-workdir: os.path.join(workflow.basedir, config["output_dir"])
+workdir: _OUTPUT_FOLDER
 
 
 # Front page of `snakemake --report report/report.html`: generated from the results by rule
 # report_description (report.smk), so the HTML report carries the claims and the tables beside the paper.
-report: os.path.join(config["output_dir"], "report/workflow.rst")
+report: os.path.join(_OUTPUT_FOLDER, "report/workflow.rst")
 
 
-include: "workflow/rules/common.smk"
 include: "workflow/rules/simulate.smk"
 include: "workflow/rules/aggregate.smk"
 include: "workflow/rules/keep.smk"

@@ -119,6 +119,7 @@ class OutputSet:
         """Write ``writers[name]`` to ``self.paths[name]`` for every name given, all or none."""
         staged: list[tuple[Path, Path]] = []
         replaced: list[Path] = []
+        target = None
         try:
             for name, write in writers.items():
                 target = self.paths[name]
@@ -129,9 +130,16 @@ class OutputSet:
             for temporary, target in staged:
                 os.replace(temporary, target)
                 replaced.append(target)
+        except OSError as error:  # e.g. a full disk or `ulimit -f` ("File too large"): name the file
+            self._remove(staged, replaced)
+            raise OutputError(f"{target}: cannot write it ({error.strerror or error}); nothing was written") from None
         except BaseException:
-            for temporary, _ in staged:
-                temporary.unlink(missing_ok=True)
-            for target in replaced:
-                target.unlink(missing_ok=True)
+            self._remove(staged, replaced)
             raise
+
+    @staticmethod
+    def _remove(staged: list[tuple[Path, Path]], replaced: list[Path]) -> None:
+        for temporary, _ in staged:
+            temporary.unlink(missing_ok=True)
+        for target in replaced:
+            target.unlink(missing_ok=True)

@@ -2,14 +2,17 @@
 
 ``arhc --version`` prints the package version; ``arhc run --help`` lists every scenario and setting.
 
-Bad input (unknown scenario, setting or parameter, negative seed) exits with status 2 and a
-message naming it, and writes no output file.
+Bad input (unknown scenario, setting or parameter, a seed that is not a plain number from 0 to
+:data:`arhc.run_result.MAX_SEED`, the same file for ``--out`` and ``--trace``, a ``--params`` file
+with a duplicate key or a YAML error) exits with status 2 and a message naming it, and writes no
+output file.
 """
 
 from __future__ import annotations
 
 import argparse
 import os
+import re
 import signal
 import sys
 from pathlib import Path
@@ -24,12 +27,27 @@ numerics.apply()
 import yaml  # noqa: E402
 
 from .atomic import OutputError, OutputSet, json_writer, npz_writer  # noqa: E402
+from .run_result import MAX_SEED, trace_arrays  # noqa: E402
+from .strict_yaml import load as load_yaml  # noqa: E402
+
+_PLAIN_NUMBER = re.compile(r"[0-9]+")  # ASCII digits only: int() also reads "1_0" and other scripts' digits
+
+
+def seed_number(text: str) -> int:
+    """A ``--seed`` value: plain ASCII digits, from 0 to :data:`MAX_SEED` (the pipeline's seed range)."""
+    if not _PLAIN_NUMBER.fullmatch(text):
+        raise argparse.ArgumentTypeError(f"{text!r} is not a seed: give a plain number 0-{MAX_SEED} (digits 0-9 only)")
+    if len(text) > len(str(MAX_SEED)) or int(text) > MAX_SEED:
+        raise argparse.ArgumentTypeError(
+            f"{text} is not a seed: seeds run from 0 to {MAX_SEED} (the pipeline's file names have four digits)"
+        )
+    return int(text)
 
 
 DESCRIPTION = """\
 arhc run simulates one (scenario, setting, seed) of the reproduction and writes its result JSON
 (and, with --trace, its trace); arhc fig4 writes Figure 4's bearings-only example.  Bad input
-(unknown scenario, setting or parameter, negative seed) exits with status 2, names what is wrong
+(unknown scenario, setting or parameter, a seed outside 0-9999, a duplicate YAML key) exits with status 2, names what is wrong
 and writes no file.  The pipeline (snakemake) runs the whole grid: README.md."""
 
 
@@ -57,7 +75,8 @@ def _parser(list_values: bool = False) -> argparse.ArgumentParser:
     run.add_argument("--scenario", required=True, metavar="NAME", help="the mission (listed below)")
     run.add_argument("--setting", required=True, metavar="NAME", help="a setting of that scenario (listed below): "
                      "Table 2's horizons for the forest scenarios, Table 6's cases for intercept")  # fmt: skip
-    run.add_argument("--seed", type=int, required=True, metavar="N", help="seed of every random stream of the run, an integer >= 0")
+    run.add_argument("--seed", type=seed_number, required=True, metavar="N",
+                     help=f"seed of every random stream of the run, 0-{MAX_SEED} (plain digits)")
     run.add_argument("--out", type=Path, required=True, metavar="FILE", help="result JSON to write (its folder is created)")
     run.add_argument("--trace", type=Path, metavar="FILE", help="also write the run's trace (.npz) for the figures")
     run.add_argument("--params", type=Path, metavar="FILE", help="YAML mapping of parameter overrides (keys and "
@@ -134,18 +153,21 @@ def _interrupt_behind(error: BaseException) -> KeyboardInterrupt | SystemExit | 
 def _run(args: argparse.Namespace) -> int:
     from arhc.sim.missions import run_scenario
 
+    if args.trace is not None and args.trace.resolve() == args.out.resolve():
+        raise OutputError(f"--trace {args.trace}: is the --out file; give the trace its own file (e.g. .npz)")
     if args.params is None:
         params = None
     elif not args.params.is_file():
         raise ValueError(f"--params {args.params}: no such file")
     else:
-        params = yaml.safe_load(args.params.read_text())
+        params = load_yaml(args.params)  # a duplicate key or a syntax error names the file and line
         if params is not None and not isinstance(params, dict):
             raise ValueError(f"--params {args.params}: expected a mapping of parameter overrides")
     outputs = OutputSet({"--out": args.out, "--trace": args.trace})
     try:
         run = run_scenario(args.scenario, args.setting, args.seed, params, record=args.trace is not None)
-        writers = {"--trace": npz_writer(run.trace)} if args.trace is not None else {}
+        trace = trace_arrays(run.trace, args.scenario, args.setting, args.seed) if args.trace is not None else None
+        writers = {"--trace": npz_writer(trace)} if trace is not None else {}
         _raise_if_interrupted()  # an interrupt swallowed on the way still leaves nothing written
         outputs.commit({**writers, "--out": json_writer(run.result)})  # the result last: it marks completion
     except BaseException:

@@ -10,6 +10,7 @@ of failing somewhere downstream; :func:`load_trace` does the same for a trace fi
 from __future__ import annotations
 
 import json
+import re
 import zipfile
 from collections.abc import Iterable
 from dataclasses import MISSING, asdict, dataclass, fields
@@ -91,8 +92,38 @@ STANDOFF_TRACE_KEYS = (
 )  # fmt: skip
 
 
+#: Largest seed number: the pipeline's run files are named ``seedNNNN`` (four digits).
+MAX_SEED = 9999
+#: Scenario names (``arhc.missions.SCENARIOS``; a test keeps the two equal): the folders of
+#: the pipeline's layout ``<scenario>/<setting>/seedNNNN.json`` that :func:`load_run` checks.
+SCENARIO_NAMES = ("nav-fixed", "nav-mahalanobis", "nav-info", "exploration", "intercept", "standoff")
+#: A run's file in the pipeline's layout: ``.../<scenario>/<setting>/seed<NNNN>.<json|npz>``.
+_LAYOUT = re.compile(r"(?:^|/)(?P<scenario>[a-z][a-z-]*)/(?P<setting>[A-Za-z][A-Za-z0-9]*)/seed(?P<seed>[0-9]{4})\.(?:json|npz)$")
+#: Arrays a trace carries to name its run (:func:`trace_arrays`; traces written before lack them).
+TRACE_IDENTITY = ("run_scenario", "run_setting", "run_seed")
+
+
 class DamagedResult(ValueError):
     """A result file that cannot be read as a complete run result (the message names it and the fix)."""
+
+
+class MisplacedResult(DamagedResult):
+    """A complete result (or trace) under the name of another run (the message names it and the fix)."""
+
+
+def identity_of(path: str | Path) -> tuple[str, str, int] | None:
+    """``(scenario, setting, seed)`` a path names in the pipeline's layout, or ``None`` elsewhere."""
+    match = _LAYOUT.search(Path(path).as_posix())
+    if match is None or match["scenario"] not in SCENARIO_NAMES:
+        return None
+    return match["scenario"], match["setting"], int(match["seed"])
+
+
+def _misplaced(path: Path, found: tuple[Any, Any, Any], named: tuple[str, str, int], what: str) -> MisplacedResult:
+    return MisplacedResult(
+        f"{path}: holds the {what} of {found[0]} {found[1]} seed {found[2]}, but its name is that of "
+        f"{named[0]} {named[1]} seed {named[2]} (a file copied or moved by hand?); delete it and rerun to re-create it"
+    )
 
 
 def _problem(result: Any) -> str | None:
@@ -134,16 +165,65 @@ def load_run(path: str | Path) -> dict[str, Any]:
         problem = str(error)
     if problem is not None:
         raise DamagedResult(f"{path}: not a complete run result ({problem}); delete it and rerun to re-create it")
+    named = identity_of(path)
+    found = (result["scenario"], result["setting"], result["seed"])
+    if named is not None and found != named:
+        raise _misplaced(path, found, named, "result")
     return result
 
 
+def trace_arrays(trace: dict[str, Any], scenario: str, setting: str, seed: int) -> dict[str, Any]:
+    """The arrays of a run's trace file: ``trace`` and the run's identity (:data:`TRACE_IDENTITY`),
+    so that :func:`load_traced_run` can tell a trace filed under another run's name."""
+    return {**trace, "run_scenario": np.array(scenario), "run_setting": np.array(setting), "run_seed": np.array(seed)}
+
+
 def load_trace(path: str | Path) -> dict[str, NDArray[Any]]:
-    """The arrays of one trace file (``.npz``); a damaged file raises :class:`DamagedResult` naming it."""
+    """The arrays of one trace file (``.npz``); a damaged file raises :class:`DamagedResult` naming it,
+    a trace whose identity (:func:`trace_arrays`) is not the run its path names :class:`MisplacedResult`."""
     try:
         with np.load(path) as data:
-            return {key: data[key] for key in data.files}
+            arrays = {key: data[key] for key in data.files}
     except (OSError, ValueError, EOFError, zipfile.BadZipFile) as error:
         raise DamagedResult(f"{path}: not a complete trace ({error}); delete it and rerun to re-create it") from None
+    if "t" not in arrays or arrays["t"].ndim != 1 or len(arrays["t"]) == 0:
+        raise DamagedResult(f"{path}: not a complete trace (no time series 't'); delete it and rerun to re-create it")
+    named = identity_of(path)
+    if named is not None and all(key in arrays for key in TRACE_IDENTITY):
+        found = tuple(arrays[key].item() for key in TRACE_IDENTITY)
+        if found != named:
+            raise _misplaced(Path(path), found, named, "trace")
+    return arrays
+
+
+def load_traced_run(trace: str | Path, result: str | Path) -> tuple[dict[str, NDArray[Any]], dict[str, Any]]:
+    """A trace and the result JSON of the same run, each checked, and checked against each other.
+
+    The one loader of traced runs (figures, claims).  A trace names its run
+    (:func:`trace_arrays`); one written before it did is matched by its flight time instead: the
+    time of its last step is the flown time of the result's legs (within two 20 Hz steps).
+
+    Raises
+    ------
+    DamagedResult
+        naming the file and the fix (delete it and rerun); :class:`MisplacedResult` when the
+        trace is another run's.
+    """
+    arrays, run = load_trace(trace), load_run(result)
+    found = (run["scenario"], run["setting"], run["seed"])
+    if all(key in arrays for key in TRACE_IDENTITY):
+        traced = tuple(arrays[key].item() for key in TRACE_IDENTITY)
+        if traced != found:
+            raise _misplaced(Path(trace), traced, found, "trace")
+        return arrays, run
+    flown = sum(float(leg["sim_time_s"]) for leg in run["legs"])
+    last = float(arrays["t"][-1])
+    if not abs(last - flown) <= 0.1 + 1e-6 * flown:
+        raise MisplacedResult(
+            f"{trace}: its flight ends at {last:.2f} s, but {result} flew {flown:.2f} s: the trace is not that "
+            "run's (a file copied or moved by hand?); delete both and rerun to re-create them"
+        )
+    return arrays, run
 
 
 def is_timing(key: str) -> bool:

@@ -200,7 +200,10 @@ def _check_config():
 TRACE_FIGURES = manifest.figures_of_kind("trace")
 COST_COMPUTE_FIGURES = manifest.figures_of_kind("cost_compute")
 
-_check_config()
+try:
+    _check_config()
+except ValueError as error:
+    refuse(error)  # one line, no traceback (Snakefile)
 
 
 #: Tables and figures (ids, the paper's order) whose scenarios are all configured.
@@ -409,7 +412,10 @@ def _check_readings():
         )
 
 
-_check_readings()
+try:
+    _check_readings()
+except ValueError as error:
+    refuse(error)
 
 
 def reading_beside(scenario):

@@ -12,7 +12,8 @@ $defs:
     additionalProperties: false
     required: [first, count]
     properties:
-      first: {type: integer, minimum: 0, description: first seed number}
+      # run files are named seedNNNN (four digits: arhc.results.MAX_SEED); common.smk also checks first + count
+      first: {type: integer, minimum: 0, maximum: 9999, description: first seed number}
       count: {type: integer, minimum: 1, maximum: 10000, description: number of consecutive seeds}
   forest_settings:
     type: array
@@ -43,11 +44,13 @@ $defs:
   seed_list:
     type: array
     minItems: 1
+    maxItems: 100   # a traced run writes ~50 kB and is kept in report/data: more is not a figure's input
     uniqueItems: true
-    items: {type: integer, minimum: 0}
+    items: {type: integer, minimum: 0, maximum: 9999}
   snapshots:
     type: array
     minItems: 1
+    maxItems: 12   # one panel each
     items: {type: number, exclusiveMinimum: 0, maximum: 1}
   trace_run:
     type: object
@@ -55,19 +58,21 @@ $defs:
     required: [setting, seed]
     properties:
       setting: {type: string}
-      seed: {type: integer, minimum: 0}
+      seed: {type: integer, minimum: 0, maximum: 9999}
       snapshots: {$ref: "#/$defs/snapshots"}
   trace_seed:
     type: object
     additionalProperties: false
     required: [seed]
     properties:
-      seed: {type: integer, minimum: 0}
+      seed: {type: integer, minimum: 0, maximum: 9999}
       snapshots: {$ref: "#/$defs/snapshots"}
 
 properties:
-  run_label: {type: string, minLength: 1}
-  output_dir: {type: string, minLength: 1, pattern: "^[^/]"}   # relative to the repository
+  # one line: it is the title of report/index.md and of the HTML report (escaped there, too)
+  run_label: {type: string, minLength: 1, maxLength: 200, pattern: "^[^\\r\\n]+$"}
+  # relative to the repository, or absolute to write outside it on purpose (arhc/config.py)
+  output_dir: {type: string, minLength: 1, maxLength: 500, pattern: "^[^\\r\\n]+$"}
   seeds: {$ref: "#/$defs/seeds"}
   batch_size:
     type: object
@@ -117,8 +122,8 @@ properties:
           additionalProperties: false
           required: [default, why, scenarios, alternatives]
           properties:
-            default: {type: string, minLength: 1}
-            why: {type: string, minLength: 1}
+            default: {type: string, minLength: 1, pattern: "^[^\\r\\n]+$"}
+            why: {type: string, minLength: 1, pattern: "^[^\\r\\n]+$"}
             scenarios:
               type: array
               minItems: 1
@@ -202,9 +207,10 @@ properties:
     additionalProperties: false
     required: [resamples, confidence, seed]
     properties:
-      resamples: {type: integer, minimum: 100}
+      # the bootstrap draws resamples x seeds indices at once: 10^5 x 100 seeds is 80 MB (10^12: 730 TB)
+      resamples: {type: integer, minimum: 100, maximum: 100000}
       confidence: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
-      seed: {type: integer, minimum: 0}
+      seed: {type: integer, minimum: 0, maximum: 4294967295}   # numpy's seed words are 32-bit
   claims:
     type: object
     additionalProperties: false
@@ -217,10 +223,11 @@ properties:
       in_view_majority: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
       early_late_fraction: {type: number, exclusiveMinimum: 0, maximum: 0.5}
       monotone_rel_tol: {type: number, minimum: 0}
-      min_samples: {type: integer, minimum: 1}
+      min_samples: {type: integer, minimum: 1, maximum: 10000}   # no more seeds than the grid holds
   paper_values: {type: string, minLength: 1}
   tolerances: {type: string, minLength: 1}
   regression_bands: {type: string, minLength: 1}
   assumptions:
     type: array
-    items: {type: string, minLength: 1}
+    maxItems: 200
+    items: {type: string, minLength: 1, pattern: "^[^\\r\\n]+$"}   # one list item of the report each

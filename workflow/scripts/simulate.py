@@ -14,6 +14,7 @@ from pathlib import Path
 
 from arhc.sim.missions import run_scenario
 from arhc.atomic import OutputSet, json_writer, npz_writer
+from arhc.run_result import trace_arrays
 
 console = sys.__stderr__
 sys.stderr = sys.stdout = open(snakemake.log.run, "w", buffering=1)
@@ -31,7 +32,7 @@ for done, ((setting, seed), out, trace) in enumerate(zip(pairs, runs, traces, st
     run = run_scenario(scenario, setting, seed, params, record=trace is not None)
     writers = {"result": json_writer(run.result)}
     if trace is not None:
-        writers = {"trace": npz_writer(run.trace), **writers}
+        writers = {"trace": npz_writer(trace_arrays(run.trace, scenario, setting, seed)), **writers}  # names its run
     outputs.commit(writers)
     print(f"{label} seed {seed}: wall {run.result['wall_s']:.2f} s -> {out}")
     left = (time.monotonic() - start) / done * (len(pairs) - done)
