@@ -127,6 +127,8 @@ def _main(args: argparse.Namespace) -> int:
             return _fig4(args.out)
         return _run(args)
     except (ValueError, OSError, yaml.YAMLError) as error:  # ParameterError and OutputError are ValueErrors
+        if isinstance(error, OSError) and error.filename is not None:  # e.g. a library's cache file: name it
+            error = f"{error.filename}: {error.strerror or error}"
         print(f"arhc {args.command}: error: {error}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:

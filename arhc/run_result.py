@@ -94,7 +94,7 @@ STANDOFF_TRACE_KEYS = (
 
 #: Largest seed number: the pipeline's run files are named ``seedNNNN`` (four digits).
 MAX_SEED = 9999
-#: Scenario names (``arhc.missions.SCENARIOS``; a test keeps the two equal): the folders of
+#: Scenario names (``arhc.sim.missions.SCENARIOS``; a test keeps the two equal): the folders of
 #: the pipeline's layout ``<scenario>/<setting>/seedNNNN.json`` that :func:`load_run` checks.
 SCENARIO_NAMES = ("nav-fixed", "nav-mahalanobis", "nav-info", "exploration", "intercept", "standoff")
 #: A run's file in the pipeline's layout: ``.../<scenario>/<setting>/seed<NNNN>.<json|npz>``.

@@ -10,6 +10,7 @@ import pytest
 
 from arhc.sim import bearings_only
 from arhc.report.figures import common, cost_compute, fig04, fig05, fig12, fig13
+from arhc.run_result import LegResult
 
 
 def test_ellipse_axes_of_a_rotated_covariance() -> None:
@@ -35,7 +36,7 @@ def test_snapshot_times_and_last_index() -> None:
 def test_cost_compute_bars_are_the_confidence_intervals_of_the_mean(tmp_path) -> None:
     rng = np.random.default_rng(0)
     rows = [
-        {"scenario": "nav-fixed", "setting": s, "seed": seed, "leg": leg, "cost": rng.normal(5e4, 500), "stage_evaluations": rng.uniform(1e5, 2e5)}
+        {"scenario": "nav-fixed", "setting": s, "seed": seed, "leg": leg, "cost": rng.normal(5e4, 500), "stage_evaluations": int(rng.uniform(1e5, 2e5))}
         for s in ("Short", "Long") for leg in ("there", "back") for seed in range(10)
     ]
     frame = pd.DataFrame(rows)
@@ -76,7 +77,8 @@ def test_snapshot_figure_from_a_synthetic_trace(tmp_path) -> None:
     np.savez(tmp_path / "run.npz", **arrays)
     params = {"start_m": [0.0, 0.0], "goal_m": [90.0, 0.0], "x_range_m": [0.0, 100.0], "y_range_m": [-50.0, 50.0],
               "horizon": {"name": "Adapt1", "w1": 0.3, "w2": 1.0, "w3": -0.1}, "vehicle": {"speed_mps": 10.0}}
-    result = {"scenario": "nav-fixed", "setting": "Adapt1", "seed": 0, "params": params, "legs": [{"name": "there"}, {"name": "back"}]}
+    legs = [LegResult(name, 1.0, 0.0, 0, 0, 0, 0, 0, True, 0, 1.0, flown, 3.0).as_dict() for name, flown in (("there", 5.0), ("back", t[-1] - 5.0))]
+    result = {"scenario": "nav-fixed", "setting": "Adapt1", "seed": 0, "params": params, "legs": legs, "comp_s": 0.0, "wall_s": 0.0, "versions": {}}
     (tmp_path / "run.json").write_text(json.dumps(result))
     fig = fig05.render([tmp_path / "run.npz"], [tmp_path / "run.json"], snapshots=[0.5, 1.0])
     *snapshots, strip = [ax for ax in fig.axes if ax.get_visible()]
@@ -113,7 +115,7 @@ def test_arhc_fig4_writes_the_data_and_the_figure(tmp_path, capsys) -> None:
 def test_cost_compute_draws_a_reading_as_a_second_row(tmp_path) -> None:
     rng = np.random.default_rng(1)
     rows = [
-        {"scenario": "nav-info", "setting": s, "seed": seed, "leg": leg, "cost": rng.normal(6e4, 900), "stage_evaluations": rng.uniform(1e5, 2e5)}
+        {"scenario": "nav-info", "setting": s, "seed": seed, "leg": leg, "cost": rng.normal(6e4, 900), "stage_evaluations": int(rng.uniform(1e5, 2e5))}
         for s in ("Short", "Adapt1") for leg in ("there", "back") for seed in range(6)
     ]
     default = pd.DataFrame(rows)

@@ -59,7 +59,7 @@ def write_sample_index(tmp_path, words: int = 1) -> str:
     markdown_report.write_index(
         out, tables=[tmp_path / "table2.md"], summaries=[tmp_path / "summary-nav-fixed.md"], figures=[tmp_path / "report/figures/fig06.png"],
         params=[params], claims=tmp_path / "claims.csv", cells=tmp_path / "cells.csv", reruns=tmp_path / "reruns.csv",
-        config=config, benchmarks=[],
+        config=config, benchmarks=[], claim_ids=["c1"],
     )
     return out.read_text()
 
@@ -76,7 +76,7 @@ def test_write_index_has_every_section(tmp_path) -> None:
     assert "| table2.Short.a | 1 | 0.5 | 1.5 | 2 | relative | 0.1 |" in text and "- **[R1]** r" in text
     assert "### Figure 6. Navigation with fixed-radius obstacles (nav-fixed)\n\n![fig06](figures/fig06.png)\n\nFinal trajectory cost" in text
     assert "### Table 2. Adaptive parameters" in text
-    assert "- an assumption" in text and "| n_trees | 100 | config |" in text
+    assert "- an assumption" in text and "| n\\_trees | 100 | config |" in text
     assert "1 of 1 traced re-runs reproduce" in text
     assert "**Machine.** cores:" in text and "snakemake" in text
 

@@ -25,6 +25,7 @@ from arhc.report.cost_bounds import there_and_back_bounds
 from arhc.report.manifest import TABLES
 from arhc.report.statistics import COMPUTE_MEASURES, Bootstrap, format_interval, format_number
 from arhc.run_result import is_timing
+from arhc.report.checked_files import read_csv
 
 
 #: Top-level result keys that are not per-run numbers.
@@ -414,7 +415,8 @@ def write_frame(frame: pd.DataFrame, path: str | Path) -> None:
 
 
 def read_frame(path: str | Path) -> pd.DataFrame:
-    return pd.read_csv(path)
+    """A CSV the pipeline wrote, checked by its kind (``arhc.report.checked_files.read_csv``)."""
+    return read_csv(path)
 
 
 def write_json(obj: Any, path: str | Path) -> None:

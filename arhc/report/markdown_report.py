@@ -25,8 +25,10 @@ import pandas as pd
 
 from arhc.report import paper_readings as readings_module
 from arhc.report.statistics import format_interval, format_number
+from arhc.report.checked_files import read_claims, read_csv
+from arhc.report.markup import markdown_text
 from arhc.atomic import write_text
-from arhc.report.claims import FAILS, HOLDS, IDENTITY, INCONCLUSIVE, NOT_EVALUATED, RESULT
+from arhc.report.claims import CLAIM_IDS, FAILS, HOLDS, IDENTITY, INCONCLUSIVE, NOT_EVALUATED, RESULT
 from arhc.report.manifest import FIGURES, TABLES
 from arhc.report.answer import answer_markdown
 from arhc.report.tolerance import counts_sentence, reason_numbers
@@ -165,7 +167,7 @@ def _markdown_table(frame: pd.DataFrame) -> str:
     def text(v: Any) -> str:
         if isinstance(v, float):
             return format_number(v)
-        return str(v).replace("|", "\\|").replace("\n", " ")
+        return markdown_text(v)  # results and config text: no HTML, links or table breaks (arhc/report/markup.py)
 
     lines = ["| " + " | ".join(map(str, frame.columns)) + " |", "|" + "---|" * len(frame.columns)]
     lines += ["| " + " | ".join(text(v) for v in row) + " |" for row in frame.itertuples(index=False)]
@@ -210,11 +212,11 @@ def claims_section(claims: pd.DataFrame) -> str:
     )
     out.append(_markdown_table(table))
     out.append("\n".join(
-        wrap(f"- **{c}**: the paper says “{q}”", "  ") + "\n" + wrap(f"  *Evidence:* {e}", "  ")
+        wrap(f"- **{markdown_text(c)}**: the paper says “{markdown_text(q)}”", "  ") + "\n" + wrap(f"  *Evidence:* {markdown_text(e)}", "  ")
         for c, q, e in zip(summary["claim"], summary["quote"], summary["evidence"])
     ) + "\n")
     out.append("\n<details><summary>What each claim measures</summary>\n")
-    out.append("\n" + "\n".join(wrap(f"- **{c}**: {s}", "  ") for c, s in zip(summary["claim"], summary["statement"])) + "\n\n</details>\n")
+    out.append("\n" + "\n".join(wrap(f"- **{markdown_text(c)}**: {markdown_text(s)}", "  ") for c, s in zip(summary["claim"], summary["statement"])) + "\n\n</details>\n")
     out.append("\n<details><summary>Every test (of an identity: a check of the code)</summary>\n")
     tests = claims[claims["level"] == "test"]
     tests = tests.assign(
@@ -245,7 +247,7 @@ def tolerance_section(cells: pd.DataFrame, reruns: pd.DataFrame) -> str:
         out.append("\n**Not reproduced (deviations from the paper)**, grouped by their reason:\n")
         for reason, group in deviating.groupby(deviating["reason"].fillna("").astype(str), sort=False):
             shown = group.assign(ours=[format_interval_with(o, lo, hi) for o, lo, hi in zip(group["ours"], group["ci_low"], group["ci_high"])])
-            out.append(wrap(f"- **[R{numbers[reason]}]** {reason}", "  "))
+            out.append(wrap(f"- **[R{numbers[reason]}]** {markdown_text(reason)}", "  "))
             out.append("  " + "; ".join(f"`{c}` {o} (paper {format_number(p)})" for c, o, p in zip(shown["cell"], shown["ours"], shown["paper"])) + "\n")
     refs = cells["reason"].fillna("").astype(str).map(lambda text: f"[R{numbers[text]}]")
     out.append("\n<details><summary>Every compared cell and its reason</summary>\n")
@@ -302,7 +304,7 @@ def _flatten(params: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
 
 def assumptions_section(config: Mapping[str, Any], params: Sequence[str | Path]) -> str:
     out = ["## Assumptions\n", "Choices where the paper is silent or ambiguous (config `assumptions`):\n"]
-    out += [f"- {text}" for text in config.get("assumptions", [])]
+    out += [f"- {markdown_text(text)}" for text in config.get("assumptions", [])]
     out.append("\nEffective parameters of every scenario (`arhc.sim.missions` defaults, overridden by config `scenarios.<name>.params` where marked):\n")
     for path in map(Path, params):
         scenario = path.parent.name
@@ -434,15 +436,17 @@ def write_index(
     benchmarks: Iterable[str | Path],
     readings: str | Path | None = None,
     reading_cells: str | Path | None = None,
+    claim_ids: Sequence[str] = CLAIM_IDS,
 ) -> None:
     """Write the report's ``index.md`` (atomically); ``readings`` is the readings' verdicts CSV,
-    ``reading_cells`` their cells (for the agreement scores)."""
+    ``reading_cells`` their cells (for the agreement scores); ``claims`` must hold the claims
+    ``claim_ids`` (those of ``arhc.report.claims``), each once.  Every file is checked when read."""
     out = Path(out)
     generated = dt.datetime.now(dt.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
-    claims_frame, cells_frame = pd.read_csv(claims), pd.read_csv(cells)
-    readings_frame = pd.read_csv(readings) if readings is not None else None
+    claims_frame, cells_frame = read_claims(claims, claim_ids), read_csv(cells)
+    readings_frame = read_csv(readings) if readings is not None else None
     parts = [
-        f"# Reproduction report: {config['run_label']}\n",
+        f"# Reproduction report: {markdown_text(config['run_label'])}\n",
         answer_markdown(claims_frame, cells_frame, readings_frame),
         "Frew, Langelaan & Joo, *Adaptive Planning Horizon Based on Information Velocity for "
         f"Vision-Based Navigation*, Sec. V.  Generated {generated} by the Snakemake pipeline "
@@ -451,8 +455,8 @@ def write_index(
         claims_section(claims_frame),
         inert_terms_section(tables),
         *([readings_section(readings_frame, claims_frame, config,
-                            pd.read_csv(reading_cells) if reading_cells is not None else None)] if readings_frame is not None else []),
-        tolerance_section(cells_frame, pd.read_csv(reruns)),
+                            read_csv(reading_cells) if reading_cells is not None else None)] if readings_frame is not None else []),
+        tolerance_section(cells_frame, read_csv(reruns)),
         tables_section(tables),
         figures_section(figures, out.parent),
         summaries_section(summaries),

@@ -29,6 +29,7 @@ from arhc.report import agreement, claims
 from arhc.report.aggregate import table_cells, with_reached
 from arhc.report.statistics import COMPUTE_MEASURES, Bootstrap, format_interval, format_number
 from arhc.report.manifest import TABLES
+from arhc.report.markup import markdown_text
 from arhc.report.tolerance import Tolerance, cell_name
 
 #: Tables whose deviating cells are judged under each reading.
@@ -259,11 +260,12 @@ def markdown(
            "alternative changes its verdict.", ""]
     for quantity, spec in section["quantities"].items():
         mine = [r for r in readings.values() if r.quantity == quantity]
-        out += [f"## {quantity}", "", f"- default: {spec['default']}", f"- why these alternatives: {' '.join(spec['why'].split())}",
+        out += [f"## {markdown_text(quantity)}", "", f"- default: {markdown_text(spec['default'])}",
+                f"- why these alternatives: {markdown_text(' '.join(spec['why'].split()))}",
                 f"- scenarios: {', '.join(spec['scenarios'])}; seeds {mine[0].seeds[0]}-{mine[0].seeds[-1]} ({len(mine[0].seeds)})", ""]
         for r in mine:
             by_scenario = r.params.get(PER_SCENARIO, {"": r.params})
-            out += [f"  - `{r.name}`{f' in {scenario}' if scenario else ''}: " + (", ".join(f"{k} = {v}" for k, v in params.items()) or "the default")
+            out += [f"  - `{r.name}`{f' in {scenario}' if scenario else ''}: " + (", ".join(f"{markdown_text(k)} = {markdown_text(v)}" for k, v in params.items()) or "the default")
                     for scenario, params in by_scenario.items()]
         out.append("")
 

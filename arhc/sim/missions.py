@@ -16,9 +16,10 @@ import numpy as np
 from threadpoolctl import threadpool_limits
 
 from arhc import __version__
+from arhc.run_result import MAX_SEED
 from . import horizon, parameters, schedule
 from .costs import Weights
-from .parameters import ANY_REAL, NON_NEGATIVE, POINT, POSITIVE, Choice, Count, Interval, Param, Spec
+from .parameters import ANY_REAL, FLIGHT_TIME, NON_NEGATIVE, POINT, POSITIVE, Choice, Count, Interval, Param, Spec
 from .planner import BACKENDS, warm_up
 from .sensors import Camera
 from .schedule import ScheduleOptions
@@ -54,16 +55,21 @@ _SCHEDULE: dict[str, Param] = {
     "eq34_form": Param("as-read", Choice(schedule.EQ34_FORMS)),
 }
 
+<<<<<<< HEAD
 #: Bearing noise of the camera (eq. 4's v_k).  Sec. V: "the bearing measurement noise variance is
 #: sigma_v = 0.01 rad".  The symbol sigma and the unit rad read as a standard deviation, sigma =
 #: 0.01 rad (the default); the word "variance" reads as sigma^2 = 0.01 rad^2, sigma = 0.1 rad (the
 #: reading `bearing-variance`, config readings).  Eq. 32's E[v^2] = sigma_theta^2 uses sigma as a
 #: standard deviation too.  The filter, the first-sight prior and the planner's information use it.
 BEARING_SIGMA = Param(0.01, POSITIVE)
+=======
+#: The size of a forest, bounded (with the reason) so that a typo cannot start a run that fills the memory.
+TREES = Count(0, 2000, "the SLAM carries 2 states per mapped tree: 2000 trees make a 4003 x 4003 covariance")
+>>>>>>> 0e7b4bd (Reliability: bounds on sizes and times, checked CSV readers, escaped report text)
 
 #: Shared parameters of the forest missions.  Values marked "assumed" are not in the paper.
 _FOREST: dict[str, Param] = {
-    "n_trees": Param(100, Count()),
+    "n_trees": Param(100, TREES),
     "x_range_m": Param([0.0, 300.0], Interval()),
     "y_range_m": Param([-100.0, 100.0], Interval()),
     "start_m": Param([0.0, -15.0], POINT),
@@ -74,7 +80,7 @@ _FOREST: dict[str, Param] = {
     "r_safe_m": Param(4.0, POSITIVE),
     "n_sigma": Param(3.0, POSITIVE),
     "backend": Param("sqp", Choice(BACKENDS)),
-    "random_candidates": Param(128, Count()),  # assumed: random sequences of the initial-guess search (ref. 10 gives no size)
+    "random_candidates": Param(128, Count(0, 10_000, "the search evaluates every candidate at each re-plan: 10^4 take seconds")),  # assumed: random sequences of the initial-guess search (ref. 10 gives no size)
     # assumed: the search also holds a lattice of manoeuvres and swerve-then-pursue sequences
     # ("structured"); "random" is the plain random search of the paper's text
     "initial_search": Param("structured", Choice(("structured", "random"))),
@@ -105,14 +111,14 @@ PARAMS: dict[str, Spec] = {
         **_FOREST,
         "goal_m": Param([270.0, 0.0], POINT),
         "goal_radius_m": Param(4.0, POSITIVE),
-        "leg_time_limit_s": Param(120.0, POSITIVE),  # assumed: > 4x the straight-line flight time
+        "leg_time_limit_s": Param(120.0, FLIGHT_TIME),  # assumed: > 4x the straight-line flight time
         "safety": _SAFETY,
         "weights": _weights(0.5, 0.0037, 0.0),  # Table 1
     },
     "exploration": {
         **_FOREST,
-        "n_trees": Param(50, Count()),
-        "duration_s": Param(90.0, POSITIVE),  # assumed: the paper does not state the exploration time
+        "n_trees": Param(50, TREES),
+        "duration_s": Param(90.0, FLIGHT_TIME),  # assumed: the paper does not state the exploration time
         "prior_sigma2_m2": Param(40.0, POSITIVE),  # P0 = 40 I m^2 and offsets ~ N(0, P0) (Sec. V.B)
         "safety": _SAFETY,
         "weights": _weights(0.0, 0.0, 2e-5),  # Table 5
@@ -124,8 +130,12 @@ PARAMS: dict[str, Spec] = {
         "target_prior_sigma2_m2": Param(40.0, POSITIVE),  # assumed: estimate offset and P0 as in exploration
         "target_prior_offset": Param("drawn", Choice(("drawn", "none"))),  # assumed: estimate offset ~ N(0, P0), or at the truth
         "camera_range_m": Param(110.0, POSITIVE),
+<<<<<<< HEAD
         "bearing_sigma_rad": BEARING_SIGMA,
         "duration_s": Param(13.0, POSITIVE),
+=======
+        "duration_s": Param(13.0, FLIGHT_TIME),
+>>>>>>> 0e7b4bd (Reliability: bounds on sizes and times, checked CSV readers, escaped report text)
         "goal_radius_m": Param(4.0, POSITIVE),  # assumed: terminal set around the target estimate, as the navigation goal region
         "backend": _FOREST["backend"],
         **_SCHEDULE,
@@ -340,8 +350,8 @@ def run_scenario(
     check_scenario(scenario)
     if setting not in settings(scenario):
         raise ValueError(f"unknown setting {setting!r} for scenario {scenario!r}; choose one of {settings(scenario)}")
-    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
-        raise ValueError(f"seed must be a non-negative integer, got {seed!r}")
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or not 0 <= seed <= MAX_SEED:
+        raise ValueError(f"seed must be an integer from 0 to {MAX_SEED} (the pipeline's run files are named seedNNNN), got {seed!r}")
     p = resolve_params(scenario, params)
     threadpool_limits(1)  # multi-threaded BLAS sums in another order: other bits, other runs
     warm_up(p.get("backend", "sqp"))  # keep one-off kernel loading out of the measured compute

@@ -7,7 +7,9 @@ with a :class:`ParameterError` naming the key, the value and what is allowed.  T
 Snakemake parse-time checks both call it.
 
 Rules are strict where a silent coercion would change a run: booleans are not numbers, an
-integer key does not accept 2.7, every number is finite.  Numeric strings such as ``"1e10"``
+integer key does not accept 2.7, every number is finite (``10**400`` too: it is refused, not an
+``OverflowError``), and every size, count and duration has an upper bound with its reason
+(``why``), so that a typo cannot start a run that fills the memory or never ends.  Numeric strings such as ``"1e10"``
 are accepted for real-valued keys because YAML 1.1 (PyYAML) reads ``1e10`` as a string.
 """
 
@@ -26,23 +28,25 @@ def _number(value: Any) -> float | None:
     """``value`` as a float if it is a real number (or a numeric string), else ``None``."""
     if isinstance(value, bool):
         return None
-    if isinstance(value, (int, float)):
-        return float(value)
-    if isinstance(value, str):
-        try:
+    try:
+        if isinstance(value, (int, float)):
             return float(value)
-        except ValueError:
-            return None
+        if isinstance(value, str):
+            return float(value)
+    except (ValueError, OverflowError):  # OverflowError: an integer beyond any float (10**400)
+        return None
     return None
 
 
 @dataclass(frozen=True)
 class Real:
-    """A finite real number, optionally bounded: ``low <= x`` (or ``low < x`` if ``open_low``), ``x <= high``."""
+    """A finite real number, optionally bounded: ``low <= x`` (or ``low < x`` if ``open_low``), ``x <= high``
+    (``why``: the reason for the bounds, in the message)."""
 
     low: float | None = None
     open_low: bool = False
     high: float | None = None
+    why: str = ""
 
     def describe(self) -> str:
         bounds = []
@@ -50,7 +54,7 @@ class Real:
             bounds.append(f"{'>' if self.open_low else '>='} {self.low:g}")
         if self.high is not None:
             bounds.append(f"<= {self.high:g}")
-        return "a finite number" + (" " + " and ".join(bounds) if bounds else "")
+        return "a finite number" + (" " + " and ".join(bounds) if bounds else "") + (f" ({self.why})" if self.why else "")
 
     def check(self, value: Any) -> float:
         x = _number(value)
@@ -66,16 +70,19 @@ class Real:
 
 @dataclass(frozen=True)
 class Count:
-    """A whole number ``>= low`` (``2.0`` is accepted as 2; ``2.7`` and ``true`` are not)."""
+    """A whole number from ``low`` to ``high`` (``2.0`` is accepted as 2; ``2.7`` and ``true`` are not);
+    ``why`` gives the reason for the upper bound."""
 
-    low: int = 0
+    low: int
+    high: int
+    why: str
 
     def describe(self) -> str:
-        return f"a whole number >= {self.low}"
+        return f"a whole number from {self.low} to {self.high} ({self.why})"
 
     def check(self, value: Any) -> int:
         x = _number(value) if not isinstance(value, str) else None
-        if x is None or not math.isfinite(x) or x != int(x) or x < self.low:
+        if x is None or not math.isfinite(x) or x != int(x) or not self.low <= x <= self.high:
             raise ParameterError(self.describe())
         return int(x)
 
@@ -138,6 +145,8 @@ NON_NEGATIVE = Real(0.0)
 ANY_REAL = Real()
 POINT = Vector(2)
 FRACTION = Real(0.0, open_low=True, high=1.0)
+#: A mission's flight time [s]: a typo must not start a run that never ends.
+FLIGHT_TIME = Real(0.0, open_low=True, high=3600.0, why="an hour is 72,000 steps of 20 Hz; the paper's flights last minutes")
 
 
 @dataclass(frozen=True)
@@ -201,4 +210,5 @@ def check_value(key: str, rule: Rule, value: Any, where: str) -> Any:
     try:
         return rule.check(value)
     except ParameterError as error:
-        raise ParameterError(f"parameter {key!r} of {where} must be {error}, got {value!r}") from None
+        shown = repr(value) if len(repr(value)) <= 40 else f"{repr(value)[:20]}... ({len(repr(value))} characters)"
+        raise ParameterError(f"parameter {key!r} of {where} must be {error}, got {shown}") from None

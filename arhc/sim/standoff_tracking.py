@@ -35,7 +35,7 @@ from . import dynamics, horizon, sqp
 from .costs import step_pose
 from .schedule import ReplanSchedule, ScheduleOptions
 from arhc.run_result import STANDOFF_TRACE_KEYS, LegResult
-from .parameters import FRACTION, NON_NEGATIVE, POINT, POSITIVE, Choice, Param, Real, Rule, Vector, check_value
+from .parameters import FLIGHT_TIME, FRACTION, NON_NEGATIVE, POINT, POSITIVE, Choice, Param, Real, Rule, Vector, check_value
 from .sensors import Camera
 
 STANDOFF_HORIZON = horizon.HorizonSetting("Adapt", 0.5333, 2.6667, -10.0)
@@ -63,9 +63,9 @@ class StandoffParams:
     # printed; 0.1 rad if the word variance is meant, arhc.missions.BEARING_SIGMA)
     bearing_sigma_rad: float = _param(0.01, POSITIVE)
     standoff_radius: float = _param(40.0, NON_NEGATIVE)  # * minimum allowed aircraft-target distance
-    duration_s: float = _param(100.0, POSITIVE)
-    dt: float = _param(0.05, Real(0.0, open_low=True, high=0.5))  # at most the 2 Hz camera interval
-    ts: float = _param(0.5, POSITIVE)
+    duration_s: float = _param(100.0, FLIGHT_TIME)
+    dt: float = _param(0.05, Real(1e-3, high=0.5, why="at most the 2 Hz camera interval; at least 1 ms: a run is duration_s / dt steps"))
+    ts: float = _param(0.5, Real(1e-2, high=60.0, why="the stage length of a plan of horizon / ts stages: 0.01 s gives ~1,300 stages"))
     w_info0: float = _param(2e-5, NON_NEGATIVE)
     control_fraction: float = _param(0.2, FRACTION)
     # * how the uncertainty rate enters eq. 35: "magnitude" (u_hat + |w3| |rate|: the horizon

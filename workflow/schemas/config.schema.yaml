@@ -12,7 +12,7 @@ $defs:
     additionalProperties: false
     required: [first, count]
     properties:
-      # run files are named seedNNNN (four digits: arhc.results.MAX_SEED); common.smk also checks first + count
+      # run files are named seedNNNN (four digits: arhc.run_result.MAX_SEED); common.smk also checks first + count
       first: {type: integer, minimum: 0, maximum: 9999, description: first seed number}
       count: {type: integer, minimum: 1, maximum: 10000, description: number of consecutive seeds}
   forest_settings:

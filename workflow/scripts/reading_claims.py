@@ -5,8 +5,10 @@ import sys
 from pathlib import Path
 
 from arhc.report import aggregate, claims, paper_readings, tolerance
+from arhc.report import checked_files
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
+checked_files.expect_config(snakemake.config)  # legs frames are checked against the configured grid
 
 inp = snakemake.input
 reading = paper_readings.readings_of(snakemake.config["readings"])[snakemake.wildcards.reading]

@@ -3,8 +3,10 @@
 import sys
 
 from arhc.report import aggregate
+from arhc.report import checked_files
 
 sys.stderr = sys.stdout = open(snakemake.log[0], "w")
+checked_files.expect_config(snakemake.config)  # legs frames are checked against the configured grid
 
 cells = aggregate.build_table(
     snakemake.wildcards.table,

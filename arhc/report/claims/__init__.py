@@ -21,6 +21,7 @@ from arhc.report.statistics import Bootstrap
 from . import engine
 from .catalogue import (
     ADAPTIVE,
+    CLAIM_IDS,
     CLAIMS,
     CRITERIA,
     FIXED,

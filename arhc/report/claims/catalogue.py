@@ -311,3 +311,6 @@ CLAIMS: tuple[Claim, ...] = (
         TraceNegative("standoff", horizon_change_out_of_view),
     ),
 )
+
+#: The ids of :data:`CLAIMS`: ``claims.csv`` must hold each once (``arhc.report.checked_files.read_claims``).
+CLAIM_IDS = tuple(claim.id for claim in CLAIMS)

@@ -52,7 +52,8 @@ import yaml
 from numpy.typing import NDArray
 
 from arhc.report.statistics import Bootstrap, format_number
-from arhc.run_result import is_timing, load_run, load_trace
+from arhc.report.checked_files import read_csv
+from arhc.run_result import is_timing, load_traced_run
 from arhc.sim.bearings_only import read_cap_times
 
 HOLDS, FAILS, INCONCLUSIVE, NOT_EVALUATED = "holds", "does not hold", "inconclusive", "not evaluated"
@@ -88,8 +89,8 @@ def load_traced_runs(traces: Iterable[tuple[str | Path, str | Path]]) -> list[Tr
     """Traced runs from ``(trace.npz, result.json)`` pairs, each file checked (``arhc.run_result``)."""
     runs = []
     for npz, result_json in traces:
-        result = load_run(result_json)
-        runs.append(TracedRun(result["scenario"], result["setting"], int(result["seed"]), load_trace(npz), result["params"]))
+        arrays, result = load_traced_run(npz, result_json)  # each checked, and against each other
+        runs.append(TracedRun(result["scenario"], result["setting"], int(result["seed"]), arrays, result["params"]))
     return runs
 
 
@@ -131,8 +132,8 @@ class Evidence:
         """From legs CSVs, the paper values, Figure 4's data (CSV) and CAP times (JSON) as
         :func:`arhc.sim.bearings_only.write_example` writes them, and ``(trace.npz, result.json)`` pairs.
         """
-        frames = [pd.read_csv(path) for path in legs]
-        fig04_frame = None if fig04 is None else pd.read_csv(fig04)
+        frames = [read_csv(path) for path in legs]  # checked: complete, the configured grid
+        fig04_frame = None if fig04 is None else read_csv(fig04)
         cap_times = None if fig04_cap is None else read_cap_times(fig04_cap)
         return cls(
             legs=pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(columns=["scenario", "setting", "seed", "leg"]),

@@ -7,7 +7,6 @@ data without simulating anything.
 
 from __future__ import annotations
 
-import json
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -25,6 +24,7 @@ from matplotlib.patches import Wedge  # noqa: E402
 from numpy.typing import NDArray  # noqa: E402
 
 from arhc.atomic import write_atomic  # noqa: E402
+from arhc.run_result import load_traced_run  # noqa: E402
 from arhc.sim.sensors import Camera  # noqa: E402
 
 SETTING_COLORS = {
@@ -44,10 +44,9 @@ N_SIGMA = 3.0  # ellipses are drawn at 3 sigma, as the Mahalanobis obstacles of 
 
 
 def load_run(trace: str | Path, result: str | Path) -> tuple[dict[str, NDArray[Any]], dict[str, Any]]:
-    """Trace arrays and the result object of one run."""
-    with np.load(trace) as data:
-        arrays = {key: data[key] for key in data.files}
-    return arrays, json.loads(Path(result).read_text())
+    """Trace arrays and the result object of one run, checked (``arhc.run_result.load_traced_run``:
+    a damaged file, or a trace of another run, is named with its fix)."""
+    return load_traced_run(trace, result)
 
 
 def single(paths: str | Path | Sequence[str | Path]) -> str | Path:

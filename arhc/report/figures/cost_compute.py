@@ -23,6 +23,7 @@ from matplotlib.lines import Line2D
 from matplotlib.ticker import EngFormatter, MaxNLocator
 
 from arhc.report.statistics import Bootstrap
+from arhc.report.checked_files import read_csv
 from arhc.report.figures.common import SETTING_COLORS
 
 LEG_TITLES = {"there": "outbound", "back": "return"}
@@ -132,12 +133,12 @@ def render(
         each titled with its row's reading and number of seeds; the legend below the panels.
     """
     reading_legs = _one(reading_legs, "reading's legs")
-    rows = [("default reading", pd.read_csv(legs), _one(without_info_legs, "legs without information cost"))]
+    rows = [("default reading", read_csv(legs), _one(without_info_legs, "legs without information cost"))]
     if reading_legs is not None:
         rows.append(
             (
                 f"reading {reading or Path(reading_legs).parent.parent.name}",
-                pd.read_csv(reading_legs),
+                read_csv(reading_legs),
                 _one(without_info_reading_legs, "reading's legs without information cost"),
             )
         )
@@ -158,7 +159,7 @@ def render(
             ax.xaxis.set_major_locator(MaxNLocator(nbins=4))
             ax.xaxis.set_major_formatter(EngFormatter(sep=""))
             ax.grid(alpha=0.3)
-    notes = [f"{label}: {paired_difference(data, pd.read_csv(without))}" for label, data, without in rows if without is not None]
+    notes = [f"{label}: {paired_difference(data, read_csv(without))}" for label, data, without in rows if without is not None]
     fig.legend(handles=legend_handles(frame), loc="outside lower center", ncol=8, fontsize=8, frameon=False)
     fig.suptitle("\n".join([f"{title}: mean with 95 % CI (filled), median (open)", *notes]), fontsize=10 if not notes else 9)
     return fig
