@@ -69,11 +69,24 @@ os.environ[_search_path] = os.pathsep.join(filter(None, [workflow.basedir, os.en
 
 
 # Console: an estimate of the time left under each "N of M steps done" line (arhc/report/progress.py).
-from arhc.report.progress import TimeLeft
+from arhc.report.progress import FailedJobs, TimeLeft
 
 _snakemake_logger = logging.getLogger("snakemake.logging")
 if not any(isinstance(handler, TimeLeft) for handler in _snakemake_logger.handlers):
     _snakemake_logger.addHandler(TimeLeft())
+
+
+def failed_job_wildcards(rule_name, outputs):
+    """Wildcards of a failed job: its first output matched against its rule's patterns."""
+    try:
+        return dict(workflow.get_rule(rule_name).get_wildcards(outputs[0].split(" (")[0])) if outputs else {}
+    except Exception:  # a rule without outputs or wildcards: print none
+        return {}
+
+
+# A failed job's rule, wildcards, error and log on the console, also with `quiet: rules`.
+if not any(isinstance(handler, FailedJobs) for handler in _snakemake_logger.handlers):
+    _snakemake_logger.addHandler(FailedJobs(failed_job_wildcards))
 
 
 # Grid, seed blocks and the checks the schema cannot express (refused like the above).

@@ -74,9 +74,13 @@ def snakemake(*args: str, configfile: Path | None = None) -> subprocess.Complete
 @pytest.mark.parametrize(
     ("overlay", "named"),
     [
-        ({"seeds": {"count": -3}}, "instance['seeds']['count']"),
+        ({"seeds": {"count": -3}}, "Configuration refused: config seeds.count: -3 is less than the minimum of 1"),
         ({"scenarios": {"nav-foo": {"settings": ["Short"], "params": {}}}}, "'nav-foo' was unexpected"),
         ({"seeds": {"count": 15}}, "config seeds: first (0) and count (15) must be multiples of batch_size.grid (100)"),
+        ({"bootstrap": {"resamples": 10**12}}, "config bootstrap.resamples: 1000000000000 is greater than the maximum of 100000"),
+        ({"run_label": "a\n.. raw:: html"}, "config run_label: 'a\\n.. raw:: html' must be one line"),
+        ({"output_dir": "../x"}, "config output_dir: '../x' leaves the repository"),
+        ({"scenarios": {}}, "scenarios is an empty mapping, which changes nothing"),
         ({"scenarios": {"nav-fixed": {"params": {"n_treez": 3}}}}, "config scenarios.nav-fixed.params: unknown parameter 'n_treez'"),
         ({"figures": {"fig05": {"seed": 7}}}, "config figures.fig05"),
         ({"scenarios": {"standoff": {"params": {"dt": 0}}}}, "config scenarios.standoff.params: parameter 'dt'"),
@@ -92,11 +96,33 @@ def snakemake(*args: str, configfile: Path | None = None) -> subprocess.Complete
 )
 def test_bad_config_stops_before_any_job(tmp_path: Path, overlay: dict, named: str) -> None:
     bad = tmp_path / "bad.yaml"
-    bad.write_text(yaml.safe_dump(overlay))
+    bad.write_text(yaml.safe_dump({"output_dir": "output/refused", **overlay}))
     run = snakemake("--dry-run", configfile=bad)
     assert run.returncode != 0
     assert named in run.stdout + run.stderr
     assert "Job stats" not in run.stdout + run.stderr  # stopped while parsing: no DAG, no job
+    assert "Traceback" not in run.stderr and '  File "' not in run.stderr  # one line, no stack frames
+    assert not (ROOT / "output" / "refused").exists()  # nothing created, not even output_dir
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    ("text", "named"),
+    [
+        ("output_dir: .\n", "config output_dir: '.' is the full run's folder"),
+        ("output_dir: output/refused\nseeds: {first: 0, count: 2}\nseeds: {first: 0, count: 4}\n", "line 3: duplicate key 'seeds' (first at line 2)"),
+    ],
+)
+def test_a_small_config_may_not_write_the_full_runs_folder(tmp_path: Path, text: str, named: str) -> None:
+    """`snakemake --configfile config/ci.yaml <output_dir: .> -n` refuses while parsing (issue 26)."""
+    overlay = tmp_path / "overlay.yaml"
+    overlay.write_text(text)
+    command = [SNAKEMAKE, "--directory", str(ROOT), "--snakefile", str(ROOT / "Snakefile"), "--dry-run",
+               "--configfile", str(ROOT / "config/ci.yaml"), str(overlay)]
+    run = subprocess.run(command, capture_output=True, text=True, timeout=300, cwd=ROOT)
+    assert run.returncode != 0 and named in run.stderr, run.stderr
+    assert "Job stats" not in run.stdout + run.stderr and '  File "' not in run.stderr
+    assert not (ROOT / "output" / "refused").exists()
 
 
 @pytest.mark.slow

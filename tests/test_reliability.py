@@ -36,9 +36,9 @@ def refused_values(rule: Any) -> list[Any]:
             out.append(rule.low if rule.open_low else rule.low - 1.0)
         if rule.high is not None:
             out.append(rule.high * 2 + 1.0)
-        return out
+        return out + [10**400, "1e400"]  # overflow a float: a named error, not an OverflowError
     if isinstance(rule, Count):
-        return common + [2.7, "3", rule.low - 1, math.inf]
+        return common + [2.7, "3", rule.low - 1, math.inf, rule.high + 1, 10**400]
     if isinstance(rule, Choice):
         return [None, True, 3, "bogus"]
     if isinstance(rule, Vector):
@@ -105,7 +105,45 @@ AUDIT_PARAMS = [
     ("nav-fixed", "leg_time_limit_s: abc", "leg_time_limit_s"),
     ("nav-fixed", "leg_time_limit_s: .nan", "leg_time_limit_s"),
     ("nav-fixed", "x_range_m: [300, 0]", "x_range_m"),
+    ("nav-fixed", "n_trees: 1" + "0" * 400, "n_trees"),  # issue 26: an OverflowError traceback before
+    ("nav-fixed", "leg_time_limit_s: 1" + "0" * 400, "leg_time_limit_s"),
+    ("nav-fixed", "random_candidates: 1000000000", "random_candidates"),  # OOM-killed after 75 s before
+    ("nav-fixed", "n_trees: 100000000", "n_trees"),
+    ("exploration", "duration_s: 1000000", "duration_s"),
+    ("standoff", "dt: 1.0e-9", "dt"),
 ]
+
+
+# Rows of the issue 26 audit refused by the command line itself: extra arguments -> the message.
+AUDIT_ARGUMENTS = [
+    (["--seed", str(2**70)], "argument --seed: 1180591620717411303424 is not a seed: seeds run from 0 to 9999"),
+    (["--seed", "1_0"], "argument --seed: '1_0' is not a seed"),
+    (["--seed", "\u0663"], "argument --seed: '\u0663' is not a seed"),  # an Arabic-Indic 3
+    (["--seed", "-1"], "argument --seed"),
+    (["--out", "{tmp}/out/x", "--trace", "{tmp}/out/x"], "--trace {tmp}/out/x: is the --out file"),
+    (["--params", "{tmp}/dup.yaml"], "dup.yaml, line 2: duplicate key 'backend' (first at line 1)"),
+    (["--params", "{tmp}/syntax.yaml"], "syntax.yaml, line 2, column 1: not valid YAML"),
+    (["--params", "{tmp}/digits.yaml"], "digits.yaml, line 1: '1_0' is not a plain decimal number"),
+]
+
+
+@pytest.mark.parametrize(("extra", "message"), AUDIT_ARGUMENTS, ids=lambda v: str(v)[:30])
+def test_cli_refuses_the_audits_arguments_and_writes_nothing(tmp_path: Path, capsys, extra: list[str], message: str) -> None:
+    (tmp_path / "dup.yaml").write_text("backend: sqp\nbackend: scp\n")
+    (tmp_path / "syntax.yaml").write_text("backend: [sqp\n")
+    (tmp_path / "digits.yaml").write_text("random_candidates: 1_0\n")
+    args = {"--scenario": "intercept", "--setting": "Case4", "--seed": "0", "--out": f"{tmp_path}/out/run.json"}
+    extra = [part.replace("{tmp}", str(tmp_path)) for part in extra]
+    for flag, value in zip(extra[::2], extra[1::2]):
+        args[flag] = value
+    argv = ["run", *[part for pair in args.items() for part in pair]]
+    try:
+        status = main(argv)
+    except SystemExit as exit_:  # argparse refuses a --seed with status 2
+        status = exit_.code
+    assert status == 2
+    assert message.replace("{tmp}", str(tmp_path)) in capsys.readouterr().err
+    assert not (tmp_path / "out").exists()
 
 
 @pytest.mark.parametrize(("scenario", "text", "key"), AUDIT_PARAMS)

@@ -123,7 +123,7 @@ def test_counts_and_reason_numbers_are_the_same_in_every_report() -> None:
     data = Path(__file__).resolve().parents[1] / "report" / "data" / "compare"
     cells, reruns = pd.read_csv(data / "cells.csv"), pd.read_csv(data / "reruns.csv")
     sentence = tolerance.counts_sentence(cells, reruns)
-    markdown = " ".join(markdown_report.tolerance_section(cells, reruns).split())
+    markdown = " ".join(markdown_report.tolerance_section(cells, reruns).replace("\\", "").split())  # Markdown escapes _
     html = " ".join(html_report.deviations_section(cells, reruns).replace("\\", "").split())  # rst escapes _
     check = " ".join(tolerance.check_message(cells, reruns).split())
     counts = tolerance.cell_counts(cells)

@@ -21,6 +21,7 @@ import pandas as pd
 from arhc.report.statistics import format_number
 from arhc.report.claims import FAILS, HOLDS, IDENTITY, INCONCLUSIVE, NOT_EVALUATED, RESULT
 from arhc.report.tolerance import cell_counts
+from arhc.report.markup import markdown_text
 
 TITLE = "Does the paper reproduce?"
 MARK = {HOLDS: "✅", FAILS: "❌", INCONCLUSIVE: "❔", NOT_EVALUATED: "–", IDENTITY: "🟰"}
@@ -136,8 +137,9 @@ def answer_markdown(claims: pd.DataFrame, cells: pd.DataFrame, readings: pd.Data
     lines = [f"## {TITLE}", "", answer_paragraph(claims, cells), "",
              "| verdict | the paper says | decided by | why | readings that change it |", "|---|---|---|---|---|"]
     for row in headline_rows(claims, readings):
+        text = {k: markdown_text(v) if isinstance(v, str) else v for k, v in row.items()}  # results text: no markup
         lines.append("| " + " | ".join(cell(v) for v in (
-            f"{MARK.get(row['verdict'], '')} **{row['verdict']}**",
-            f"“{row['quote']}” ({row['source']}; `{row['claim']}`)",
-            row["number"], row["cause"] or "–", row["reading"] or "–")) + " |")
+            f"{MARK.get(row['verdict'], '')} **{text['verdict']}**",
+            f"“{text['quote']}” ({text['source']}; `{row['claim']}`)",
+            text["number"], text["cause"] or "–", text["reading"] or "–")) + " |")
     return "\n".join(lines) + "\n"

@@ -253,7 +253,7 @@ def tolerance_section(cells: pd.DataFrame, reruns: pd.DataFrame) -> str:
     out.append("\n<details><summary>Every compared cell and its reason</summary>\n")
     columns = ["cell", "ours", "ci_low", "ci_high", "paper", "kind", "tol", "band_low", "band_high", "lower_bound", "passed", "reason"]
     out.append("\n" + _markdown_table(cells.assign(reason=refs)[columns]) + "\n"
-               + "\n".join(wrap(f"- **[R{n}]** {text}", "  ") for text, n in numbers.items()) + "\n\n</details>\n")
+               + "\n".join(wrap(f"- **[R{n}]** {markdown_text(text)}", "  ") for text, n in numbers.items()) + "\n\n</details>\n")
     identical = reruns["identical"].map(lambda v: str(v) == "True")
     if not identical.all():
         out.append("\n**Re-runs that differ from their batch run.**\n")

@@ -243,6 +243,23 @@ def judged_once_more(full: pd.DataFrame, verdicts: pd.DataFrame) -> pd.DataFrame
 
 
 # -- report ----------------------------------------------------------------------------------
+def quantities_markdown(section: Mapping[str, Any], readings: Mapping[str, Reading]) -> list[str]:
+    """One part per unstated quantity: its default, why the alternatives, its scenarios and seeds, and
+    each alternative's overrides (config text, escaped: arhc/report/markup.py)."""
+    out = []
+    for quantity, spec in section["quantities"].items():
+        mine = [r for r in readings.values() if r.quantity == quantity]
+        out += [f"## {markdown_text(quantity)}", "", f"- default: {markdown_text(spec['default'])}",
+                f"- why these alternatives: {markdown_text(' '.join(spec['why'].split()))}",
+                f"- scenarios: {', '.join(spec['scenarios'])}; seeds {mine[0].seeds[0]}-{mine[0].seeds[-1]} ({len(mine[0].seeds)})", ""]
+        for r in mine:
+            by_scenario = r.params.get(PER_SCENARIO, {"": r.params})
+            out += [f"  - `{r.name}`{f' in {scenario}' if scenario else ''}: " + (", ".join(f"{markdown_text(k)} = {markdown_text(v)}" for k, v in params.items()) or "the default")
+                    for scenario, params in by_scenario.items()]
+        out.append("")
+    return out
+
+
 def markdown(
     section: Mapping[str, Any],
     readings: Mapping[str, Reading],
@@ -258,16 +275,7 @@ def markdown(
            "ran on the seeds shown, paired seed by seed with the main grid, and each verdict is computed on those "
            "same seeds for both (paired bootstrap CIs, arhc/report/paper_readings.py).  A claim is *robust* when no "
            "alternative changes its verdict.", ""]
-    for quantity, spec in section["quantities"].items():
-        mine = [r for r in readings.values() if r.quantity == quantity]
-        out += [f"## {markdown_text(quantity)}", "", f"- default: {markdown_text(spec['default'])}",
-                f"- why these alternatives: {markdown_text(' '.join(spec['why'].split()))}",
-                f"- scenarios: {', '.join(spec['scenarios'])}; seeds {mine[0].seeds[0]}-{mine[0].seeds[-1]} ({len(mine[0].seeds)})", ""]
-        for r in mine:
-            by_scenario = r.params.get(PER_SCENARIO, {"": r.params})
-            out += [f"  - `{r.name}`{f' in {scenario}' if scenario else ''}: " + (", ".join(f"{markdown_text(k)} = {markdown_text(v)}" for k, v in params.items()) or "the default")
-                    for scenario, params in by_scenario.items()]
-        out.append("")
+    out += quantities_markdown(section, readings)
 
     robust = robustness(verdicts, readings).set_index("claim")
     out += ["## Claims under every reading", "",

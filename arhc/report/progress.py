@@ -4,14 +4,18 @@ Snakemake's console shows how many jobs are done, not when the run will end.  :c
 is a standard :mod:`logging` handler that the Snakefile adds to Snakemake's logger: on each
 progress record it prints the time left at the pace so far (elapsed time per finished job times
 the jobs left).  Simulation blocks dominate a run and take similar times, so the pace is a fair
-guide after the first few blocks; it is labelled an estimate.
+guide after the first few blocks; it is labelled an estimate.  :class:`FailedJobs` prints every
+failed job's rule, wildcards, error and log, also when the profile quiets the rule blocks.
 """
 
 from __future__ import annotations
 
 import logging
+import re
 import sys
 import time
+from collections.abc import Callable, Mapping, Sequence
+from pathlib import Path
 from typing import TextIO
 
 PROGRESS = "progress"  # value of the `event` attribute of Snakemake's progress records (LogEvent.PROGRESS)
@@ -61,3 +65,67 @@ class TimeLeft(logging.Handler):
         stream = self.stream or sys.stderr
         stream.write(f"    ≈ {format_duration(left)} left at the pace so far ({done} jobs in {format_duration(elapsed)})\n")
         stream.flush()
+
+
+JOB_ERROR = "job_error"  # the `event` of Snakemake's record of a failed job (LogEvent.JOB_ERROR)
+
+
+def first_error_line(log: str | Path, limit: int = 400) -> str | None:
+    """The line of a job's log that says what went wrong: the last exception line of a Python
+    traceback (``DamagedResult: <file>: ...; delete it and rerun``), else the last non-empty line."""
+    try:
+        lines = [line.strip() for line in Path(log).read_text(errors="replace").splitlines() if line.strip()]
+    except OSError:
+        return None
+    if not lines:
+        return None
+    errors = [line for line in lines if _EXCEPTION_LINE.match(line)]
+    line = errors[-1] if errors else lines[-1]
+    return line if len(line) <= limit else line[: limit - 3] + "..."
+
+
+_EXCEPTION_LINE = re.compile(r"^([A-Za-z_][\w.]*)?(Error|Exception|Result|File|Interrupt|Exit)\b.*?:")
+
+
+class FailedJobs(logging.Handler):
+    """Print every failed job on the console in three lines, whatever Snakemake's ``quiet`` hides:
+    its rule and wildcards, the first line of its error (from its log) and its log file.
+
+    Snakemake prints a failed job's rule block only when rules are not quiet (the default profile
+    quiets them), and then the error lives in the log alone.
+
+    Parameters
+    ----------
+    wildcards_of
+        ``(rule, outputs) -> {name: value}``: the wildcards of the job (the Snakefile matches its
+        outputs against the rule's patterns); ``None`` prints none.
+    stream
+        Where to print (default ``sys.stderr``).
+    """
+
+    def __init__(self, wildcards_of: Callable[[str, Sequence[str]], Mapping[str, str]] | None = None,
+                 stream: TextIO | None = None) -> None:
+        super().__init__(level=logging.ERROR)
+        self.wildcards_of = wildcards_of
+        self.stream = stream
+
+    def emit(self, record: logging.LogRecord) -> None:
+        if str(getattr(record, "event", "")) != JOB_ERROR:
+            return
+        try:
+            rule = str(getattr(record, "rule_name", "?"))
+            outputs = [str(path) for path in getattr(record, "output", None) or []]
+            logs = [str(path) for path in getattr(record, "log", None) or []]
+            wildcards = self.wildcards_of(rule, outputs) if self.wildcards_of is not None else {}
+            error = next((line for line in map(first_error_line, logs) if line), None)
+            shown = ", ".join(f"{name}={value}" for name, value in wildcards.items()) or "none"
+            lines = [
+                f"FAILED: rule {rule} (wildcards: {shown})",
+                f"    error: {error or 'none in its log (killed by a signal? see the lines above)'}",
+                f"    log: {', '.join(logs) or 'none'}",
+            ]
+            stream = self.stream or sys.stderr
+            stream.write("\n".join(lines) + "\n")
+            stream.flush()
+        except Exception:  # the console line must never hide the failure itself
+            self.handleError(record)

@@ -314,6 +314,10 @@ ALL_PRODUCTS = [
     *[path for scenario in SCENARIOS for pattern in (TRACE, TRACE_RESULT) for path in trace_files(scenario, pattern)],
     *[path for scenario in SCENARIOS for pattern in KEPT_PATTERNS for path in trace_files(scenario, pattern)],
     *[f"report/data/{scenario}/{name}" for scenario in SCENARIOS for name in ("legs.csv", "params.json")],
+    # the aggregates themselves too, not only their kept copies: after an aggregate failed on a
+    # damaged result, the next run tries it again (and names the file again) instead of building
+    # from the kept copy of an earlier run
+    *[f"results/aggregate/{scenario}/{name}" for scenario in SCENARIOS for name in ("legs.csv", "params.json")],
     *[f"report/tables/{table}.{ext}" for table in TABLES for ext in ("csv", "md")],
     *[f"report/tables/summary-{scenario}.{ext}" for scenario in SCENARIOS for ext in ("csv", "md")],
     *[f"report/figures/{figure}.png" for figure in FIGURES],
@@ -471,6 +475,12 @@ READING_PRODUCTS = [
     *[path for reading in READINGS for path in reading_traces(reading)],
     *[
         path
+        for reading in READINGS
+        for name in ("legs.csv", "params.json")
+        for path in reading_aggregates(reading, name)
+    ],
+    *[
+        path.replace("report/data/", "results/aggregate/", 1)
         for reading in READINGS
         for name in ("legs.csv", "params.json")
         for path in reading_aggregates(reading, name)
