@@ -28,14 +28,10 @@ _CLOSEST_READING = os.path.join(workflow.basedir, "config/closest_reading.yaml")
 _DEFAULT_CONFIGS = [_FULL_CONFIG] + ([_CLOSEST_READING] if os.path.exists(_CLOSEST_READING) else [])
 
 
-def refuse(error):
-    raise SystemExit(f"Configuration refused: {error}")
-
-
 try:
     config_check.check_files(_DEFAULT_CONFIGS, overlays=workflow.overwrite_configfiles)
 except config_check.ConfigError as error:
-    refuse(error)
+    config_check.refuse(error)
 
 
 # by absolute path: a SLURM job step re-parses this file from inside `output_dir`
@@ -51,9 +47,11 @@ if _CLOSEST_READING in _DEFAULT_CONFIGS:
 
 try:
     config_check.check_schema(config, os.path.join(workflow.basedir, "workflow/schemas/config.schema.yaml"))
-    config_check.check_files([os.path.join(workflow.basedir, config[key]) for key in ("paper_values", "tolerances", "regression_bands")])
+    config_check.check_files(
+        [os.path.join(workflow.basedir, config[key]) for key in ("paper_values", "tolerances", "regression_bands")]
+    )
 except config_check.ConfigError as error:
-    refuse(error)
+    config_check.refuse(error)
 
 
 # Jobs already fill the cores: one BLAS/OpenMP/numba thread each (docs/design.md#seed-blocks-code-inputs-and-threads),
@@ -75,18 +73,9 @@ _snakemake_logger = logging.getLogger("snakemake.logging")
 if not any(isinstance(handler, TimeLeft) for handler in _snakemake_logger.handlers):
     _snakemake_logger.addHandler(TimeLeft())
 
-
-def failed_job_wildcards(rule_name, outputs):
-    """Wildcards of a failed job: its first output matched against its rule's patterns."""
-    try:
-        return dict(workflow.get_rule(rule_name).get_wildcards(outputs[0].split(" (")[0])) if outputs else {}
-    except Exception:  # a rule without outputs or wildcards: print none
-        return {}
-
-
 # A failed job's rule, wildcards, error and log on the console, also with `quiet: rules`.
 if not any(isinstance(handler, FailedJobs) for handler in _snakemake_logger.handlers):
-    _snakemake_logger.addHandler(FailedJobs(failed_job_wildcards))
+    _snakemake_logger.addHandler(FailedJobs.of(workflow))
 
 
 # Grid, seed blocks and the checks the schema cannot express (refused like the above).
@@ -98,7 +87,7 @@ try:
         config["output_dir"], workflow.basedir, full=config_check.is_full(config, _DEFAULT_CONFIGS)
     )
 except config_check.ConfigError as error:
-    refuse(error)
+    config_check.refuse(error)
 
 
 # Every output goes below `output_dir`; inputs from the repository (code, paper values) are

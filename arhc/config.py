@@ -37,6 +37,12 @@ class ConfigError(ValueError):
     """A configuration that cannot run (the one-line message names the file or key and the fix)."""
 
 
+def refuse(error: Exception) -> None:
+    """Stop the parse of the workflow with ``error``'s one-line message: Snakemake prints a
+    ``SystemExit``'s message without a traceback and exits with status 1."""
+    raise SystemExit(f"Configuration refused: {error}")
+
+
 def _key(path: Iterable[Any]) -> str:
     return ".".join(str(part) for part in path) or "(top level)"
 
@@ -51,26 +57,38 @@ def _walk(value: Any, path: tuple[Any, ...] = ()) -> Iterable[tuple[tuple[Any, .
             yield from _walk(item, (*path, index))
 
 
+def _at(document: Any, where: tuple[Any, ...]) -> Any:
+    for key in where:
+        if not isinstance(document, Mapping) or key not in document:
+            return None
+        document = document[key]
+    return document
+
+
 def check_files(paths: Iterable[str | Path], overlays: Iterable[str | Path] = ()) -> None:
     """Every configuration file read strictly (duplicate keys, YAML errors: file and line).
 
-    ``overlays`` are the files merged over the default (``--configfile``): an empty mapping in
-    one of them changes nothing (Snakemake merges mappings key by key), so ``scenarios: {}`` would
-    silently run every scenario of the default; it is refused.
+    ``overlays`` are the files merged over the default ones (``paths``, by ``--configfile``): an
+    empty mapping in one of them where the default has a non-empty one changes nothing (Snakemake
+    merges mappings key by key), so ``scenarios: {}`` would silently run every scenario of the
+    default; it is refused.
     """
     overlays = [Path(path) for path in overlays]
+    defaults: dict[str, Any] = {}
     for path in [*map(Path, paths), *overlays]:
         try:
             document = load_yaml(path)
         except YamlFileError as error:
             raise ConfigError(f"config file {error}") from None
-        if path in overlays:
-            for where, value in _walk(document):
-                if isinstance(value, Mapping) and not value and where:
-                    raise ConfigError(
-                        f"config file {path}: {_key(where)} is an empty mapping, which changes nothing (config files "
-                        "are merged key by key over config/config.yaml); list what it should hold instead"
-                    )
+        if path not in overlays:
+            defaults = merged(defaults, document or {})
+            continue
+        for where, value in _walk(document):
+            if isinstance(value, Mapping) and not value and where and _at(defaults, where):
+                raise ConfigError(
+                    f"config file {path}: {_key(where)} is an empty mapping, which changes nothing (config files "
+                    "are merged key by key over config/config.yaml); list what it should hold instead"
+                )
 
 
 def check_values(config: Mapping[str, Any]) -> None:

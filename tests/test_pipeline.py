@@ -84,7 +84,7 @@ def snakemake(*args: str, configfile: Path | None = None) -> subprocess.Complete
         ({"scenarios": {"nav-fixed": {"params": {"n_treez": 3}}}}, "config scenarios.nav-fixed.params: unknown parameter 'n_treez'"),
         ({"figures": {"fig05": {"seed": 7}}}, "config figures.fig05"),
         ({"scenarios": {"standoff": {"params": {"dt": 0}}}}, "config scenarios.standoff.params: parameter 'dt'"),
-        ({"scenarios": {"nav-fixed": {"params": {"leg_time_limit_s": float("inf")}}}}, "parameter 'leg_time_limit_s'"),
+        ({"scenarios": {"nav-fixed": {"params": {"leg_time_limit_s": float("inf")}}}}, "leg_time_limit_s: inf is not a finite number"),
         ({"scenarios": {"nav-fixed": {"params": {"safety": "bogus"}}}}, "parameter 'safety'"),
         ({"readings": {"quantities": {"gradients": {"alternatives": {"gradients-fd": {"backend": "newton"}}}}}},
          "config readings.quantities.gradients.alternatives.gradients-fd: parameter 'backend'"),

@@ -16,7 +16,7 @@ import sys
 import time
 from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
-from typing import TextIO
+from typing import Any, TextIO
 
 PROGRESS = "progress"  # value of the `event` attribute of Snakemake's progress records (LogEvent.PROGRESS)
 
@@ -108,6 +108,19 @@ class FailedJobs(logging.Handler):
         super().__init__(level=logging.ERROR)
         self.wildcards_of = wildcards_of
         self.stream = stream
+
+    @classmethod
+    def of(cls, workflow: Any) -> FailedJobs:
+        """The handler of a Snakemake ``workflow``: a job's wildcards are its first output matched
+        against its rule's patterns."""
+
+        def wildcards_of(rule: str, outputs: Sequence[str]) -> Mapping[str, str]:
+            try:
+                return dict(workflow.get_rule(rule).get_wildcards(outputs[0].split(" (")[0])) if outputs else {}
+            except Exception:  # a rule without outputs or wildcards: print none
+                return {}
+
+        return cls(wildcards_of)
 
     def emit(self, record: logging.LogRecord) -> None:
         if str(getattr(record, "event", "")) != JOB_ERROR:

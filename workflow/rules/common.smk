@@ -203,7 +203,7 @@ COST_COMPUTE_FIGURES = manifest.figures_of_kind("cost_compute")
 try:
     _check_config()
 except ValueError as error:
-    refuse(error)  # one line, no traceback (Snakefile)
+    config_check.refuse(error)  # one line, no traceback (Snakefile)
 
 
 #: Tables and figures (ids, the paper's order) whose scenarios are all configured.
@@ -419,7 +419,7 @@ def _check_readings():
 try:
     _check_readings()
 except ValueError as error:
-    refuse(error)
+    config_check.refuse(error)
 
 
 def reading_beside(scenario):
