@@ -55,17 +55,15 @@ _SCHEDULE: dict[str, Param] = {
     "eq34_form": Param("as-read", Choice(schedule.EQ34_FORMS)),
 }
 
-<<<<<<< HEAD
 #: Bearing noise of the camera (eq. 4's v_k).  Sec. V: "the bearing measurement noise variance is
 #: sigma_v = 0.01 rad".  The symbol sigma and the unit rad read as a standard deviation, sigma =
 #: 0.01 rad (the default); the word "variance" reads as sigma^2 = 0.01 rad^2, sigma = 0.1 rad (the
 #: reading `bearing-variance`, config readings).  Eq. 32's E[v^2] = sigma_theta^2 uses sigma as a
 #: standard deviation too.  The filter, the first-sight prior and the planner's information use it.
 BEARING_SIGMA = Param(0.01, POSITIVE)
-=======
+
 #: The size of a forest, bounded (with the reason) so that a typo cannot start a run that fills the memory.
 TREES = Count(0, 2000, "the SLAM carries 2 states per mapped tree: 2000 trees make a 4003 x 4003 covariance")
->>>>>>> 0e7b4bd (Reliability: bounds on sizes and times, checked CSV readers, escaped report text)
 
 #: Shared parameters of the forest missions.  Values marked "assumed" are not in the paper.
 _FOREST: dict[str, Param] = {
@@ -130,12 +128,8 @@ PARAMS: dict[str, Spec] = {
         "target_prior_sigma2_m2": Param(40.0, POSITIVE),  # assumed: estimate offset and P0 as in exploration
         "target_prior_offset": Param("drawn", Choice(("drawn", "none"))),  # assumed: estimate offset ~ N(0, P0), or at the truth
         "camera_range_m": Param(110.0, POSITIVE),
-<<<<<<< HEAD
         "bearing_sigma_rad": BEARING_SIGMA,
-        "duration_s": Param(13.0, POSITIVE),
-=======
         "duration_s": Param(13.0, FLIGHT_TIME),
->>>>>>> 0e7b4bd (Reliability: bounds on sizes and times, checked CSV readers, escaped report text)
         "goal_radius_m": Param(4.0, POSITIVE),  # assumed: terminal set around the target estimate, as the navigation goal region
         "backend": _FOREST["backend"],
         **_SCHEDULE,
