@@ -34,13 +34,18 @@ _PLAIN_NUMBER = re.compile(r"[0-9]+")  # ASCII digits only: int() also reads "1_
 
 
 def seed_number(text: str) -> int:
-    """A ``--seed`` value: plain ASCII digits, from 0 to :data:`MAX_SEED` (the pipeline's seed range)."""
+    """A ``--seed`` value: plain ASCII digits, from 0 to :data:`MAX_SEED` (the pipeline's seed range).
+
+    Raises
+    ------
+    ValueError
+        naming the value: ``int()`` would also read ``1_0`` as 10 and other scripts' digits.
+    """
     if not _PLAIN_NUMBER.fullmatch(text):
-        raise argparse.ArgumentTypeError(f"{text!r} is not a seed: give a plain number 0-{MAX_SEED} (digits 0-9 only)")
+        raise ValueError(f"--seed {text!r}: not a seed; give a plain number 0-{MAX_SEED} (digits 0-9 only)")
     if len(text) > len(str(MAX_SEED)) or int(text) > MAX_SEED:
-        raise argparse.ArgumentTypeError(
-            f"{text} is not a seed: seeds run from 0 to {MAX_SEED} (the pipeline's file names have four digits)"
-        )
+        shown = text if len(text) <= 30 else f"{text[:20]}... ({len(text)} digits)"
+        raise ValueError(f"--seed {shown}: not a seed; seeds run from 0 to {MAX_SEED} (the pipeline's file names have four digits)")
     return int(text)
 
 
@@ -75,7 +80,7 @@ def _parser(list_values: bool = False) -> argparse.ArgumentParser:
     run.add_argument("--scenario", required=True, metavar="NAME", help="the mission (listed below)")
     run.add_argument("--setting", required=True, metavar="NAME", help="a setting of that scenario (listed below): "
                      "Table 2's horizons for the forest scenarios, Table 6's cases for intercept")  # fmt: skip
-    run.add_argument("--seed", type=seed_number, required=True, metavar="N",
+    run.add_argument("--seed", required=True, metavar="N",
                      help=f"seed of every random stream of the run, 0-{MAX_SEED} (plain digits)")
     run.add_argument("--out", type=Path, required=True, metavar="FILE", help="result JSON to write (its folder is created)")
     run.add_argument("--trace", type=Path, metavar="FILE", help="also write the run's trace (.npz) for the figures")
@@ -155,6 +160,7 @@ def _interrupt_behind(error: BaseException) -> KeyboardInterrupt | SystemExit | 
 def _run(args: argparse.Namespace) -> int:
     from arhc.sim.missions import run_scenario
 
+    seed = seed_number(args.seed)  # before any file is touched
     if args.trace is not None and args.trace.resolve() == args.out.resolve():
         raise OutputError(f"--trace {args.trace}: is the --out file; give the trace its own file (e.g. .npz)")
     if args.params is None:
@@ -167,8 +173,8 @@ def _run(args: argparse.Namespace) -> int:
             raise ValueError(f"--params {args.params}: expected a mapping of parameter overrides")
     outputs = OutputSet({"--out": args.out, "--trace": args.trace})
     try:
-        run = run_scenario(args.scenario, args.setting, args.seed, params, record=args.trace is not None)
-        trace = trace_arrays(run.trace, args.scenario, args.setting, args.seed) if args.trace is not None else None
+        run = run_scenario(args.scenario, args.setting, seed, params, record=args.trace is not None)
+        trace = trace_arrays(run.trace, args.scenario, args.setting, seed) if args.trace is not None else None
         writers = {"--trace": npz_writer(trace)} if trace is not None else {}
         _raise_if_interrupted()  # an interrupt swallowed on the way still leaves nothing written
         outputs.commit({**writers, "--out": json_writer(run.result)})  # the result last: it marks completion

@@ -64,6 +64,7 @@ def test_markdown_and_rst_carry_the_same_lines() -> None:
     markdown = answer.answer_markdown(claims, CELLS)
     rst = html_report.answer_block(claims, CELLS)
     assert markdown.startswith("## Does the paper reproduce?\n")
-    assert "| ❌ **does not hold** | “quote of a” (Sec. V; `a`) | work_A < B = 5 [4, 6], want < 0 (n = 10) | a mechanism | – |" in markdown
+    # results text is escaped for Markdown (arhc/report/markup.py): "\_", "\<" and "\[" render as themselves
+    assert r"| ❌ **does not hold** | “quote of a” (Sec. V; `a`) | work\_A \< B = 5 \[4, 6\], want \< 0 (n = 10) | a mechanism | – |" in markdown
     assert rst.startswith("Does the paper reproduce?\n-------------------------\n")
     assert "``a``" in rst and r"work\_A < B = 5" in rst and "Why: a mechanism." in rst

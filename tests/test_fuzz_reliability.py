@@ -262,7 +262,7 @@ def random_payload(rng: random.Random) -> str:
 def render_like_snakemake(rst: str) -> str:
     """A description as Snakemake's report renders it: Jinja first, then docutils (HTML)."""
     rendered = jinja2.Environment().from_string(rst).render(snakemake=None, categories={}, files={})
-    return publish_parts(rendered, writer_name="html", settings_overrides={"report_level": 5})["body"]
+    return publish_parts(rendered, writer="html", settings_overrides={"report_level": 5})["body"]
 
 
 @pytest.mark.parametrize("seed", range(150))
@@ -325,8 +325,6 @@ DIGITS_ELSEWHERE = "٠١٢٣٤٥٦٧٨٩۰۱۲۳۴۵۶۷۸۹०१२३४५�
 
 @pytest.mark.parametrize("seed", range(60))
 def test_a_seed_is_plain_ascii_digits_in_range(seed: int) -> None:
-    import argparse
-
     rng = random.Random(8000 + seed)
     kind = rng.choice(["plain", "too large", "other digits", "underscore", "sign or space"])
     if kind == "plain":
@@ -341,7 +339,7 @@ def test_a_seed_is_plain_ascii_digits_in_range(seed: int) -> None:
     }[kind]
     if kind == "other digits" and text.isascii():
         text = "٣" + text
-    with pytest.raises(argparse.ArgumentTypeError, match="is not a seed"):
+    with pytest.raises(ValueError, match="not a seed"):
         seed_number(text)
 
 

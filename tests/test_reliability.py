@@ -116,10 +116,10 @@ AUDIT_PARAMS = [
 
 # Rows of the issue 26 audit refused by the command line itself: extra arguments -> the message.
 AUDIT_ARGUMENTS = [
-    (["--seed", str(2**70)], "argument --seed: 1180591620717411303424 is not a seed: seeds run from 0 to 9999"),
-    (["--seed", "1_0"], "argument --seed: '1_0' is not a seed"),
-    (["--seed", "\u0663"], "argument --seed: '\u0663' is not a seed"),  # an Arabic-Indic 3
-    (["--seed", "-1"], "argument --seed"),
+    (["--seed", str(2**70)], "--seed 1180591620717411303424: not a seed; seeds run from 0 to 9999"),
+    (["--seed", "1_0"], "--seed '1_0': not a seed"),
+    (["--seed", "\u0663"], "--seed '\u0663': not a seed"),  # an Arabic-Indic 3
+    (["--seed", "-1"], "--seed '-1': not a seed"),
     (["--out", "{tmp}/out/x", "--trace", "{tmp}/out/x"], "--trace {tmp}/out/x: is the --out file"),
     (["--params", "{tmp}/dup.yaml"], "dup.yaml, line 2: duplicate key 'backend' (first at line 1)"),
     (["--params", "{tmp}/syntax.yaml"], "syntax.yaml, line 2, column 1: not valid YAML"),
@@ -137,11 +137,7 @@ def test_cli_refuses_the_audits_arguments_and_writes_nothing(tmp_path: Path, cap
     for flag, value in zip(extra[::2], extra[1::2]):
         args[flag] = value
     argv = ["run", *[part for pair in args.items() for part in pair]]
-    try:
-        status = main(argv)
-    except SystemExit as exit_:  # argparse refuses a --seed with status 2
-        status = exit_.code
-    assert status == 2
+    assert main(argv) == 2
     assert message.replace("{tmp}", str(tmp_path)) in capsys.readouterr().err
     assert not (tmp_path / "out").exists()
 

@@ -29,6 +29,15 @@ UNESCAPED_LINK = re.compile(r"(?<!\\)\]\(javascript:")  # "](" whose "]" is not 
 PAYLOAD = f"label {JINJA} {LINK} <script>alert('html')</script>\n{DIRECTIVE}"
 
 
+@pytest.fixture(autouse=True)
+def committed_claims(monkeypatch) -> None:
+    """The writers check that claims.csv holds the catalogue's claims: here, the committed run's
+    (the catalogue may have moved on since that run; no attribute on the code before the checks)."""
+    ids = tuple(pd.read_csv(DATA / "claims.csv").query("level == 'claim'")["claim"])
+    for module in (html_report, markdown_report):
+        monkeypatch.setattr(module, "CLAIM_IDS", ids, raising=False)
+
+
 def injected_inputs(tmp_path: Path) -> dict:
     """The committed run's claims, cells and config, with the payloads in every free text."""
     claims = pd.read_csv(DATA / "claims.csv")
@@ -51,13 +60,20 @@ def injected_inputs(tmp_path: Path) -> dict:
 def render_like_snakemake(rst: str) -> str:
     """The front page as ``snakemake --report`` makes it: Jinja (as snakemake.report does), then docutils."""
     rendered = jinja2.Environment().from_string(rst).render(snakemake=None, categories={}, files={})
-    return publish_parts(rendered, writer_name="html", settings_overrides={"report_level": 5})["html_body"]
+    return publish_parts(rendered, writer="html", settings_overrides={"report_level": 5})["html_body"]
 
 
 def test_the_payloads_reach_workflow_rst_and_its_html_as_text(tmp_path: Path) -> None:
     inputs = injected_inputs(tmp_path)
     out = tmp_path / "workflow.rst"
-    html_report.write_workflow_rst(out, **inputs)
+    html_report.write_workflow_rst(out, **{k: v for k, v in inputs.items() if k != "tables"})
+    pages = [tmp_path / "claims.rst", tmp_path / "deviations.rst"]
+    if hasattr(html_report, "write_pages"):  # the Claims and Deviations pages of the HTML report
+        html_report.write_pages(claims=inputs["claims"], cells=inputs["cells"], reruns=inputs["reruns"],
+                                claims_out=pages[0], deviations_out=pages[1])
+    for page in [path for path in pages if path.exists()]:
+        page_html = render_like_snakemake(page.read_text())
+        assert "<script" not in page_html and 'href="javascript:' not in page_html and ">42<" not in page_html
     rst = out.read_text()
     assert "{% endraw %}{{" not in rst and "\n.. raw::" not in rst and ".. raw:: html" not in rst
     html = render_like_snakemake(rst)

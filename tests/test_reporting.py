@@ -84,7 +84,7 @@ def test_write_index_has_every_section(tmp_path) -> None:
 def test_the_top_of_the_index_answers_whether_the_paper_reproduces(tmp_path) -> None:
     top = write_sample_index(tmp_path).splitlines()[:30]
     assert top[2] == "## Does the paper reproduce?"
-    assert any(line.startswith("| ✅ **holds** | “q” (Sec. V; `c1`) | t = -1 [-2, -0.5], want < 0 (n = 3) | – |") for line in top)
+    assert any(line.startswith(r"| ✅ **holds** | “q” (Sec. V; `c1`) | t = -1 \[-2, -0.5\], want \< 0 (n = 3) | – |") for line in top)
 
 
 def test_index_lines_stay_readable(tmp_path) -> None:

@@ -436,14 +436,14 @@ def write_index(
     benchmarks: Iterable[str | Path],
     readings: str | Path | None = None,
     reading_cells: str | Path | None = None,
-    claim_ids: Sequence[str] = CLAIM_IDS,
+    claim_ids: Sequence[str] | None = None,
 ) -> None:
     """Write the report's ``index.md`` (atomically); ``readings`` is the readings' verdicts CSV,
     ``reading_cells`` their cells (for the agreement scores); ``claims`` must hold the claims
     ``claim_ids`` (those of ``arhc.report.claims``), each once.  Every file is checked when read."""
     out = Path(out)
     generated = dt.datetime.now(dt.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
-    claims_frame, cells_frame = read_claims(claims, claim_ids), read_csv(cells)
+    claims_frame, cells_frame = read_claims(claims, CLAIM_IDS if claim_ids is None else claim_ids), read_csv(cells)
     readings_frame = read_csv(readings) if readings is not None else None
     parts = [
         f"# Reproduction report: {markdown_text(config['run_label'])}\n",
