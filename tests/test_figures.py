@@ -177,7 +177,9 @@ def standoff_run(tmp_path):
     }
     np.savez(tmp_path / "run.npz", **arrays)
     params = {"camera_range": 100.0, "speed": 20.0, "standoff_radius": 40.0, "horizon": {"name": "Adapt", "w1": 0.5333, "w2": 2.6667, "w3": -10.0}}
-    (tmp_path / "run.json").write_text(json.dumps({"scenario": "standoff", "setting": "Adapt", "seed": 0, "params": params}))
+    legs = [LegResult("standoff", 1.0, 0.0, 0, 0, 0, 3, 0, True, 0, 50.0, float(t[-1]), 5.0).as_dict()]  # a complete result
+    (tmp_path / "run.json").write_text(json.dumps({"scenario": "standoff", "setting": "Adapt", "seed": 0, "params": params,
+                                                   "legs": legs, "comp_s": 0.0, "wall_s": 0.0, "versions": {}}))
     return [tmp_path / "run.npz"], [tmp_path / "run.json"]
 
 

@@ -67,13 +67,13 @@ def test_the_payloads_reach_workflow_rst_and_its_html_as_text(tmp_path: Path) ->
     inputs = injected_inputs(tmp_path)
     out = tmp_path / "workflow.rst"
     html_report.write_workflow_rst(out, **{k: v for k, v in inputs.items() if k != "tables"})
-    pages = [tmp_path / "claims.rst", tmp_path / "deviations.rst"]
-    if hasattr(html_report, "write_pages"):  # the Claims and Deviations pages of the HTML report
+    pages = [tmp_path / "claims.html", tmp_path / "deviations.html"]
+    if hasattr(html_report, "write_pages"):  # the Claims and Deviations pages of the HTML report (docutils' HTML)
         html_report.write_pages(claims=inputs["claims"], cells=inputs["cells"], reruns=inputs["reruns"],
                                 claims_out=pages[0], deviations_out=pages[1])
     for page in [path for path in pages if path.exists()]:
-        page_html = render_like_snakemake(page.read_text())
-        assert "<script" not in page_html and 'href="javascript:' not in page_html and ">42<" not in page_html
+        page_html = page.read_text()
+        assert "<script" not in page_html and 'href="javascript:' not in page_html
     rst = out.read_text()
     assert "{% endraw %}{{" not in rst and "\n.. raw::" not in rst and ".. raw:: html" not in rst
     html = render_like_snakemake(rst)
