@@ -25,7 +25,7 @@ from arhc.report.cost_bounds import there_and_back_bounds
 from arhc.report.manifest import TABLES
 from arhc.report.statistics import COMPUTE_MEASURES, Bootstrap, format_interval, format_number
 from arhc.run_result import is_timing
-from arhc.report.checked_files import read_csv
+from arhc.report.checked_files import TIMING_FILE, read_csv
 
 
 #: Top-level result keys that are not per-run numbers.
@@ -417,6 +417,25 @@ def write_frame(frame: pd.DataFrame, path: str | Path) -> None:
 def read_frame(path: str | Path) -> pd.DataFrame:
     """A CSV the pipeline wrote, checked by its kind (``arhc.report.checked_files.read_csv``)."""
     return read_csv(path)
+
+
+def timing_columns(frame: pd.DataFrame) -> list[str]:
+    """Columns of a legs frame that measure time on this machine (``arhc.run_result.is_timing``)."""
+    return [c for c in frame.columns if c not in KEYS and is_timing(c.removeprefix("run_"))]
+
+
+def write_legs(frame: pd.DataFrame, path: str | Path) -> Path:
+    """A legs frame as ``path`` without its timing columns and ``timing.csv`` beside it (keys + timing).
+
+    A second run of the same seeds rewrites ``timing.csv`` only: the CPU and wall seconds move
+    with the machine and its load, everything in ``legs.csv`` is simulated and bit-identical.
+    Returns the timing file's path.
+    """
+    timing = timing_columns(frame)
+    timing_path = Path(path).with_name(TIMING_FILE)
+    write_frame(frame.drop(columns=timing), path)
+    write_frame(frame[[*KEYS, *timing]], timing_path)
+    return timing_path
 
 
 def write_json(obj: Any, path: str | Path) -> None:

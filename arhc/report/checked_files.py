@@ -26,7 +26,7 @@ from typing import Any
 
 import pandas as pd
 
-from arhc.run_result import LEG_KEYS, DamagedResult
+from arhc.run_result import LEG_KEYS, DamagedResult, is_timing
 
 #: Column kinds: ``text`` (a non-empty name), ``note`` (any text, may be empty), ``number``
 #: (empty is NaN), ``count`` (a whole number), ``flag`` (True/False).
@@ -52,6 +52,10 @@ CELLS_COLUMNS = {
 RERUNS_COLUMNS = {"rerun": TEXT, "batch": TEXT, "identical": FLAG, "difference": NOTE}
 #: Columns of a table's cells (``report/tables/tableN.csv``, ``arhc.report.aggregate.CELL_COLUMNS``).
 TABLE_COLUMNS = {"table": TEXT, "row": TEXT, "column": TEXT, "statistic": NOTE, "value": NUMBER, "paper": NUMBER}
+
+#: The file beside a ``legs.csv`` that holds its timing columns (``arhc.report.aggregate.write_legs``):
+#: the CPU and wall seconds move with the machine, so a second run of the same seeds rewrites it only.
+TIMING_FILE = "timing.csv"
 
 _FIX = "delete it and rerun the workflow to re-create it (a committed copy under report/: git checkout -- <file>)"
 _LEGS_PATH = re.compile(r"(?:^|/)report/data/(?:readings/(?P<reading>[a-z][a-z0-9-]*)/)?(?P<scenario>[a-z][a-z-]*)/legs\.csv$")
@@ -195,7 +199,20 @@ def read_legs(path: str | Path) -> pd.DataFrame:
     else:
         scenario, settings, seeds = grid
         check_grid(path, frame, settings, seeds, scenario)
-    return frame
+    return _with_timing(Path(path), frame)
+
+
+def _with_timing(path: Path, frame: pd.DataFrame) -> pd.DataFrame:
+    """``frame`` with the timing columns of ``timing.csv`` beside ``path`` joined back, row for row
+    (checked on the keys); a frame that holds timing itself, or has no timing file, as it is."""
+    timing_path = path.with_name(TIMING_FILE)
+    keys = ["scenario", "setting", "seed", "leg"]
+    if not timing_path.exists() or any(is_timing(c.removeprefix("run_")) for c in frame.columns):
+        return frame
+    timing = read_checked(timing_path, {key: LEGS_COLUMNS[key] for key in keys})
+    if len(timing) != len(frame) or not timing[keys].astype(str).equals(frame[keys].astype(str)):
+        raise damaged(timing_path, f"not the rows of {path.name} beside it, in its order (keys {keys})")
+    return pd.concat([frame, timing.drop(columns=keys)], axis=1)
 
 
 def read_claims(path: str | Path, claim_ids: Iterable[str] | None = None) -> pd.DataFrame:

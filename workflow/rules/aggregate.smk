@@ -10,6 +10,7 @@ rule aggregate:
         code=code("report/aggregate"),
     output:
         legs="results/aggregate/{scenario}/legs.csv",
+        timing="results/aggregate/{scenario}/timing.csv",  # the legs' CPU/wall seconds (aggregate.write_legs)
         params="results/aggregate/{scenario}/params.json",
     log:
         "logs/aggregate/{scenario}.log",

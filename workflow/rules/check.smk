@@ -35,6 +35,7 @@ rule claims:
     """Each claim of the paper tested on the regenerated data (paired bootstrap over seeds)."""
     input:
         legs=aggregate_files(SCENARIOS),
+        timing=aggregate_files(SCENARIOS, "timing.csv"),
         fig04=FIG04_DATA,
         fig04_cap=FIG04_CAP_TIMES,
         paper=repo(config["paper_values"]),

@@ -150,8 +150,8 @@ def trace_files(scenario, pattern=TRACE):
     return [pattern.format(**run) for run in traced_runs(scenario)]
 
 
-def aggregate_files(scenarios):
-    return [f"report/data/{scenario}/legs.csv" for scenario in scenarios if scenario in SCENARIOS]
+def aggregate_files(scenarios, name="legs.csv"):
+    return [f"report/data/{scenario}/{name}" for scenario in scenarios if scenario in SCENARIOS]
 
 
 def _check_config():
@@ -220,6 +220,7 @@ def table_inputs(wildcards):
     needs = table_scenarios(wildcards)
     return {
         "legs": [f"report/data/{scenario}/legs.csv" for scenario in needs],
+        "timing": [f"report/data/{scenario}/timing.csv" for scenario in needs],
         "params": [f"report/data/{scenario}/params.json" for scenario in needs],
         "paper": repo(config["paper_values"]),
     }
@@ -313,11 +314,11 @@ ALL_PRODUCTS = [
     *[path for scenario in SCENARIOS for path in run_files(scenario)],
     *[path for scenario in SCENARIOS for pattern in (TRACE, TRACE_RESULT) for path in trace_files(scenario, pattern)],
     *[path for scenario in SCENARIOS for pattern in KEPT_PATTERNS for path in trace_files(scenario, pattern)],
-    *[f"report/data/{scenario}/{name}" for scenario in SCENARIOS for name in ("legs.csv", "params.json")],
+    *[f"report/data/{scenario}/{name}" for scenario in SCENARIOS for name in ("legs.csv", "timing.csv", "params.json")],
     # the aggregates themselves too, not only their kept copies: after an aggregate failed on a
     # damaged result, the next run tries it again (and names the file again) instead of building
     # from the kept copy of an earlier run
-    *[f"results/aggregate/{scenario}/{name}" for scenario in SCENARIOS for name in ("legs.csv", "params.json")],
+    *[f"results/aggregate/{scenario}/{name}" for scenario in SCENARIOS for name in ("legs.csv", "timing.csv", "params.json")],
     *[f"report/tables/{table}.{ext}" for table in TABLES for ext in ("csv", "md")],
     *[f"report/tables/summary-{scenario}.{ext}" for scenario in SCENARIOS for ext in ("csv", "md")],
     *[f"report/figures/{figure}.png" for figure in FIGURES],
@@ -476,13 +477,13 @@ READING_PRODUCTS = [
     *[
         path
         for reading in READINGS
-        for name in ("legs.csv", "params.json")
+        for name in ("legs.csv", "timing.csv", "params.json")
         for path in reading_aggregates(reading, name)
     ],
     *[
         path.replace("report/data/", "results/aggregate/", 1)
         for reading in READINGS
-        for name in ("legs.csv", "params.json")
+        for name in ("legs.csv", "timing.csv", "params.json")
         for path in reading_aggregates(reading, name)
     ],
     "report/readings.md",

@@ -16,7 +16,7 @@ rule keep_aggregate:
     log:
         "logs/keep/{scenario}/{name}.log",
     wildcard_constraints:
-        name=r"legs\.csv|params\.json",
+        name=r"legs\.csv|timing\.csv|params\.json",
     localrule: True  # a one-line copy: on a cluster, not worth a queued job
     conda:
         CONDA_ENV

@@ -46,6 +46,7 @@ rule aggregate_reading:
         code=code("report/aggregate"),
     output:
         legs="results/aggregate/readings/{reading}/{scenario}/legs.csv",
+        timing="results/aggregate/readings/{reading}/{scenario}/timing.csv",
         params="results/aggregate/readings/{reading}/{scenario}/params.json",
     log:
         "logs/readings/{reading}/aggregate-{scenario}.log",
@@ -63,6 +64,7 @@ rule default_reading_claims:
     (computed once, not once per reading)."""
     input:
         legs=aggregate_files(SCENARIOS),
+        timing=aggregate_files(SCENARIOS, "timing.csv"),
         fig04=FIG04_DATA,
         fig04_cap=FIG04_CAP_TIMES,
         paper=repo(config["paper_values"]),
@@ -92,8 +94,10 @@ rule reading_claims:
     input:
         default_claims=lambda wildcards: f"results/readings/default/seeds{readings_module.seed_span(READINGS[wildcards.reading].seeds)}.csv",
         legs=aggregate_files(SCENARIOS),
+        timing=aggregate_files(SCENARIOS, "timing.csv"),
         params=[f"report/data/{scenario}/params.json" for scenario in SCENARIOS],
         reading_legs=lambda wildcards: reading_aggregates(wildcards.reading),
+        reading_timing=lambda wildcards: reading_aggregates(wildcards.reading, "timing.csv"),
         reading_params=lambda wildcards: reading_aggregates(wildcards.reading, "params.json"),
         reading_traces=lambda wildcards: reading_traces(wildcards.reading),
         reading_trace_results=lambda wildcards: reading_traces(wildcards.reading, READING_RUN),
@@ -156,7 +160,7 @@ rule keep_reading_aggregate:
     log:
         "logs/keep/readings/{reading}/{scenario}/{name}.log",
     wildcard_constraints:
-        name=r"legs\.csv|params\.json",
+        name=r"legs\.csv|timing\.csv|params\.json",
     localrule: True  # a one-line copy: on a cluster, not worth a queued job
     conda:
         CONDA_ENV

@@ -36,6 +36,7 @@ rule summary_table:
     """Every metric of one scenario per setting and leg (mean, median, 95% CI, counts)."""
     input:
         legs="report/data/{scenario}/legs.csv",
+        timing="report/data/{scenario}/timing.csv",
         code=code("report/aggregate"),
     output:
         csv=report(

@@ -19,12 +19,12 @@ sys.stderr = sys.stdout = open(snakemake.log[0], "w")
 try:
     results = load_runs(snakemake.input.runs)
 except DamagedResult:
-    for output in (snakemake.output.legs, snakemake.output.params):
+    for output in (snakemake.output.legs, snakemake.output.timing, snakemake.output.params):
         kept = Path(str(output).replace("results/aggregate/", "report/data/", 1))
         if kept.exists():
             print(f"removed the stale kept copy {kept}")
             kept.unlink()
     raise
-aggregate.write_frame(aggregate.legs_frame(results), snakemake.output.legs)
+aggregate.write_legs(aggregate.legs_frame(results), snakemake.output.legs)  # + timing.csv beside it
 aggregate.write_json(aggregate.effective_params(results), snakemake.output.params)
 print(f"{len(results)} runs -> {snakemake.output.legs}")
