@@ -129,6 +129,7 @@ rule all:
     default_target: True
     input:
         "report/index.md",
+        "report/timing.md",
         ALL_PRODUCTS,
         READING_PRODUCTS,
 

@@ -31,7 +31,7 @@ def test_job_times_from_benchmark_files(tmp_path) -> None:
     assert per_rule.loc[0, "cpu_s"] == totals["cpu_s"] == 1.0 + 2.75
 
 
-def write_sample_index(tmp_path, words: int = 1) -> str:
+def write_sample_index(tmp_path, words: int = 1, benchmarks=()) -> str:
     """Write an index from small synthetic inputs; ``words`` repeats every free text (quotes, reasons...)."""
     (tmp_path / "table2.md").write_text("| | a |\n|---|---|\n| Short | 1 · paper 1 |\n")
     (tmp_path / "summary-nav-fixed.md").write_text("| setting |\n|---|\n| Short |\n")
@@ -59,7 +59,7 @@ def write_sample_index(tmp_path, words: int = 1) -> str:
     markdown_report.write_index(
         out, tables=[tmp_path / "table2.md"], summaries=[tmp_path / "summary-nav-fixed.md"], figures=[tmp_path / "report/figures/fig06.png"],
         params=[params], claims=tmp_path / "claims.csv", cells=tmp_path / "cells.csv", reruns=tmp_path / "reruns.csv",
-        config=config, benchmarks=[], claim_ids=["c1"],
+        config=config, benchmarks=list(benchmarks), claim_ids=["c1"],
     )
     return out.read_text()
 
@@ -79,6 +79,31 @@ def test_write_index_has_every_section(tmp_path) -> None:
     assert "- an assumption" in text and "| n\\_trees | 100 | config |" in text
     assert "1 of 1 traced re-runs reproduce" in text
     assert "**Machine.** cores:" in text and "snakemake" in text
+
+
+def _benchmarks(folder, seconds):
+    """Snakemake benchmark records (``s``, ``cpu_time``) of two rules with the given job times."""
+    paths = []
+    for rule, s in zip(("simulate", "claims"), seconds):
+        path = folder / "results" / "benchmarks" / f"{rule}.tsv"
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(f"s\tcpu_time\n{s}\t{s * 0.9}\n")
+        paths.append(path)
+    return paths
+
+
+def test_job_times_and_the_date_go_to_timing_md_only(tmp_path) -> None:
+    """Another machine's job times (and another date) change timing.md, never index.md."""
+    first, second = tmp_path / "a", tmp_path / "b"
+    first.mkdir(), second.mkdir()
+    index_a = write_sample_index(first, benchmarks=_benchmarks(first, (12.5, 3.25)))
+    index_b = write_sample_index(second, benchmarks=_benchmarks(second, (17.0, 2.5)))
+    assert index_a == index_b
+    timing_a = (first / "report" / markdown_report.TIMING_PAGE).read_text()
+    timing_b = (second / "report" / markdown_report.TIMING_PAGE).read_text()
+    assert timing_a != timing_b
+    assert "| simulate | 1 | 12.5 |" in timing_a and "Generated 20" in timing_a
+    assert "](timing.md)" in index_a and "Generated 20" not in index_a and "| simulate |" not in index_a
 
 
 def test_the_top_of_the_index_answers_whether_the_paper_reproduces(tmp_path) -> None:

@@ -24,6 +24,7 @@ rule report_index:
         ),
     output:
         "report/index.md",
+        timing="report/timing.md",  # the run's date and job times: timing only (markdown_report.TIMING_PAGE)
     log:
         "logs/report.log",
     conda:
