@@ -294,9 +294,7 @@ def benchmark_files():
 # `code` trigger only sees the rule's script).  Simulations depend on the simulation wing
 # `arhc/sim` and the shared base `arhc/*.py`, never on `arhc/report`, so editing a figure,
 # table or claim never re-simulates.
-SIMULATION_CODE = sorted(
-    str(path) for pattern in ("*.py", "sim/**/*.py") for path in Path(repo("arhc")).glob(pattern)
-)
+SIMULATION_CODE = sorted(str(path) for pattern in ("*.py", "sim/**/*.py") for path in Path(repo("arhc")).glob(pattern))
 
 
 def code(*modules):
