@@ -73,17 +73,22 @@ def test_perturbed_timing_changes_only_the_timing_file(tmp_path, seed):
     assert (first / "timing.csv").read_bytes() != (second / "timing.csv").read_bytes()
 
 
-def test_summary_table_of_perturbed_timing_differs_only_in_timing_rows():
-    """The summaries still show the CPU seconds (read back from timing.csv) and only they move."""
+@pytest.mark.parametrize("seed", range(3))
+def test_summaries_of_perturbed_timing_differ_only_in_their_timing_files(tmp_path, seed):
+    """The summaries still show the CPU seconds (in their own files) and only those files move."""
     frame = _legs(24)
     bootstrap = aggregate.Bootstrap(resamples=200, seed=0)
-    a = aggregate.summary_table(frame, bootstrap)
-    b = aggregate.summary_table(_perturbed(frame, 1), bootstrap)
-    metric = "metric" if "metric" in a.columns else a.columns[2]
-    timing = a[metric].astype(str).map(lambda m: is_timing(m.removeprefix("run_")))
-    assert timing.any(), "the CPU seconds are still summarised"
-    pd.testing.assert_frame_equal(a[~timing], b[~timing])
-    assert not a[timing].equals(b[timing])
+    written = {}
+    for name, legs in (("a", frame), ("b", _perturbed(frame, seed))):
+        names = [tmp_path / f"{name}.{ext}" for ext in ("csv", "md", "timing.csv", "timing.md")]
+        aggregate.write_summary(aggregate.summary_table(legs, bootstrap), *names)
+        written[name] = [path.read_bytes() for path in names]
+    assert written["a"][:2] == written["b"][:2]  # summary CSV and Markdown: byte-identical
+    assert written["a"][2] != written["b"][2] and written["a"][3] != written["b"][3]
+    main, timing = pd.read_csv(tmp_path / "a.csv"), pd.read_csv(tmp_path / "a.timing.csv")
+    assert not main["metric"].map(aggregate.is_timing_metric).any()
+    assert set(timing["metric"]) == {"comp_s", "run_comp_s", "wall_s"}
+    assert "comp_s [s] mean (median)" in (tmp_path / "a.timing.md").read_text()
 
 
 def test_a_timing_file_of_other_rows_is_refused(tmp_path):

@@ -448,6 +448,36 @@ def write_table(cells: pd.DataFrame, csv_path: str | Path, md_path: str | Path) 
     write_text(md_path, cells_markdown(cells))
 
 
-def write_summary(summary: pd.DataFrame, csv_path: str | Path, md_path: str | Path) -> None:
-    write_frame(summary, csv_path)
-    write_text(md_path, summary_markdown(summary))
+def is_timing_metric(metric: str) -> bool:
+    """A summary metric (a legs column, maybe ``run_`` prefixed) that measures time on this machine."""
+    return is_timing(str(metric).removeprefix("run_"))
+
+
+def write_summary(
+    summary: pd.DataFrame,
+    csv_path: str | Path,
+    md_path: str | Path,
+    timing_csv: str | Path | None = None,
+    timing_md: str | Path | None = None,
+) -> None:
+    """A summary as CSV + Markdown; with ``timing_csv`` / ``timing_md``, its timing metrics (CPU and
+    wall seconds, :func:`is_timing_metric`) go there instead, so the main files hold no timing."""
+    timing = summary["metric"].map(is_timing_metric)
+    main = summary[~timing] if timing_csv is not None else summary
+    write_frame(main, csv_path)
+    write_text(md_path, summary_markdown(main))
+    if timing_csv is not None:
+        write_frame(summary[timing], timing_csv)
+    if timing_md is not None:
+        write_text(timing_md, summary_timing_markdown(summary[timing]))
+
+
+def summary_timing_markdown(summary: pd.DataFrame) -> str:
+    """Markdown of a summary's timing metrics: mean (median) of each per setting and leg (timing only)."""
+    metrics = list(dict.fromkeys(summary["metric"]))
+    header = ["setting", "leg", *[f"{m} [s] mean (median)" for m in metrics]]
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    for (setting, leg), group in summary.groupby(["setting", "leg"], sort=False):
+        by = group.set_index("metric")
+        lines.append("| " + " | ".join([str(setting), str(leg), *[_mean_median(by.loc[m]) for m in metrics]]) + " |")
+    return "\n".join(lines) + "\n"

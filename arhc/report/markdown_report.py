@@ -285,7 +285,9 @@ def figures_section(figures: Sequence[str | Path], index_dir: Path) -> str:
 
 
 def summaries_section(summaries: Sequence[str | Path]) -> str:
-    out = ["## Runs per scenario\n", "Counts of runs, then every metric per setting and leg as mean (median); full statistics in the CSV beside each file.\n"]
+    out = ["## Runs per scenario\n", "Counts of runs, then every metric per setting and leg as mean (median); full statistics in the CSV beside each file.  "
+           "The planner's CPU seconds and the runs' wall seconds are timing (they move with the machine): they are in "
+           "`tables/summary-<scenario>-timing.md` (and `.csv`) beside each summary.\n"]
     for path in map(Path, summaries):
         header, _, rest = path.read_text().partition("\n")  # metric columns read "mean (median)": said once above
         out.append(f"### {path.stem.removeprefix('summary-')}\n\n{header.replace(' mean (median)', '')}\n{rest}")

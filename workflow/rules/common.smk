@@ -319,6 +319,7 @@ ALL_PRODUCTS = [
     *[f"results/aggregate/{scenario}/{name}" for scenario in SCENARIOS for name in ("legs.csv", "timing.csv", "params.json")],
     *[f"report/tables/{table}.{ext}" for table in TABLES for ext in ("csv", "md")],
     *[f"report/tables/summary-{scenario}.{ext}" for scenario in SCENARIOS for ext in ("csv", "md")],
+    *[f"report/tables/summary-{scenario}-timing.{ext}" for scenario in SCENARIOS for ext in ("csv", "md")],
     *[f"report/figures/{figure}.png" for figure in FIGURES],
     FIG04_DATA,
     FIG04_CAP_TIMES,

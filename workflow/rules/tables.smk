@@ -47,6 +47,9 @@ rule summary_table:
             labels={"scenario": "{scenario}"},
         ),
         md="report/tables/summary-{scenario}.md",
+        # the CPU and wall seconds of the runs: timing only (aggregate.write_summary)
+        timing_csv="report/tables/summary-{scenario}-timing.csv",
+        timing_md="report/tables/summary-{scenario}-timing.md",
     log:
         "logs/tables/summary-{scenario}.log",
     benchmark:
