@@ -24,6 +24,7 @@ readings:          # every reading on one seed (its quantity's own seed counts r
     bearing-noise: {seeds: {first: 0, count: 1}}
     control-horizon-clock: {seeds: {first: 0, count: 1}}
     replan-schedule: {seeds: {first: 0, count: 1}}
+    closest-reading: {seeds: {first: 0, count: 1}}   # config/closest_reading.yaml's quantity
 
 traces:            # one traced run per figure
   exploration: {seeds: [0]}

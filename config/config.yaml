@@ -197,7 +197,7 @@ readings:
 # (the best, as the reading `closest`), which the default run then simulates on `seeds`.  It is a
 # finding about what the paper probably did, never a default.
 closest:
-  search_seeds: {first: 0, count: 3}
+  search_seeds: {first: 0, count: 2}   # 2 seeds: the machine is shared (15 min of CPU at most)
   seeds: {first: 0, count: 10}
   max_sweeps: 3
   scenarios: [nav-fixed, nav-mahalanobis, nav-info, intercept]
