@@ -1,4 +1,5 @@
-"""No import cycle between the modules of ``arhc``, and the simulation wing never imports the reporting wing.
+"""No import cycle between the modules of ``arhc``, the simulation wing never imports the reporting wing,
+and the import closure that gives the workflow's code inputs (``arhc.import_graph``).
 
 Static: every module's source is parsed, nothing is imported.  An edge ``a -> b`` is any
 ``import`` of module ``b`` in ``a``, at module level or inside a function, absolute or relative;
@@ -7,48 +8,12 @@ Static: every module's source is parsed, nothing is imported.  An edge ``a -> b`
 
 from __future__ import annotations
 
-import ast
-import pkgutil
 import subprocess
 import sys
 from collections.abc import Mapping
 from pathlib import Path
 
-PACKAGE = Path(__file__).resolve().parents[1] / "arhc"
-
-
-def modules(path: Path, name: str) -> dict[str, Path]:
-    """Source file of every module of the package at ``path`` (dotted name -> file), subpackages included."""
-    found = {name: path / "__init__.py"}
-    for info in pkgutil.iter_modules([str(path)]):
-        if info.ispkg:
-            found.update(modules(path / info.name, f"{name}.{info.name}"))
-        else:
-            found[f"{name}.{info.name}"] = path / f"{info.name}.py"
-    return found
-
-
-def imports(name: str, source: Path) -> set[str]:
-    """Dotted names that module ``name`` (its file ``source``) imports, relative imports resolved."""
-    # the package a relative import starts from: the module's own for a package's __init__
-    package = name.split(".") if source.name == "__init__.py" else name.split(".")[:-1]
-    named: set[str] = set()
-    for node in ast.walk(ast.parse(source.read_text(), filename=str(source))):
-        if isinstance(node, ast.Import):
-            named.update(alias.name for alias in node.names)
-        elif isinstance(node, ast.ImportFrom):
-            if node.level:
-                base = ".".join(package[: len(package) - node.level + 1] + ([node.module] if node.module else []))
-            else:
-                base = node.module
-            named.add(base)
-            named.update(f"{base}.{alias.name}" for alias in node.names)
-    return named
-
-
-def import_graph(sources: Mapping[str, Path]) -> dict[str, set[str]]:
-    """Module -> the modules of ``sources`` it imports (itself left out)."""
-    return {name: (imports(name, source) & sources.keys()) - {name} for name, source in sources.items()}
+from arhc.import_graph import PACKAGE, closure, import_graph, modules
 
 
 def cycles(graph: Mapping[str, set[str]]) -> list[list[str]]:
@@ -127,3 +92,30 @@ def test_a_cycle_through_a_relative_import_in_a_function_is_found(tmp_path: Path
     graph = import_graph(modules(package, "pkg"))
     assert graph["pkg.other"] == {"pkg", "pkg.model", "pkg.sub"}
     assert cycles(graph) == [["pkg.model", "pkg.sub.plot", "pkg.model"]]
+
+
+ROOT = PACKAGE.parent
+
+
+def relative(files: list[str]) -> set[str]:
+    return {str(Path(f).relative_to(ROOT)) for f in files}
+
+
+def test_the_simulation_code_is_the_sim_wing_and_the_base_it_imports() -> None:
+    code = relative(closure([ROOT / "workflow/scripts/simulate.py"]))
+    assert {"arhc/__init__.py", "arhc/sim/__init__.py", "arhc/sim/slam.py", "arhc/sim/planner/slsqp.py"} <= code
+    assert "arhc/cli.py" not in code and not [f for f in code if f.startswith("arhc/report/")]
+
+
+def test_a_figure_closure_holds_its_module_and_not_the_others() -> None:
+    code = relative(closure([ROOT / "workflow/scripts/figure.py"], ["arhc.report.figures.fig05"]))
+    assert {"arhc/report/figures/fig05.py", "arhc/report/figures/common.py", "arhc/report/figures/__init__.py"} <= code
+    assert "arhc/report/figures/fig09.py" not in code and "arhc/sim/slam.py" not in code
+
+
+def test_a_closure_follows_imports_inside_functions_and_parents(tmp_path: Path) -> None:
+    script = tmp_path / "script.py"
+    script.write_text("def main():\n    from arhc.cli import main\n")
+    code = relative(closure([script]))
+    assert {"arhc/__init__.py", "arhc/cli.py", "arhc/numerics.py", "arhc/atomic.py"} <= code
+    assert "arhc/sim/missions.py" in code  # arhc.cli imports it inside a function

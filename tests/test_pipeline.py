@@ -6,6 +6,7 @@ this checkout with ``--dry-run`` (nothing is simulated or written) and are marke
 
 from __future__ import annotations
 
+import ast
 import copy
 import re
 import subprocess
@@ -224,3 +225,31 @@ def test_a_fresh_clone_rebuilds_without_simulating(tmp_path: Path, target: str) 
     assert run.returncode == 0, run.stdout + run.stderr
     planned = job_counts(run.stdout) if "Job stats:" in run.stdout else {}
     assert not {"simulate", "trace", "aggregate"} & set(planned), planned
+
+
+PARSE_ONLY = """
+import atexit, sys
+from snakemake.cli import main
+before = set(sys.modules)  # Snakemake itself loads numpy (through its ILP scheduler's libraries)
+def report():
+    added = set(sys.modules) - before
+    print("NUMERICAL", sorted({m.split(".")[0] for m in added} & set(sys.argv[1].split(","))))
+    print("ARHC", sorted(m for m in added if m.startswith("arhc")))
+atexit.register(report)
+main(sys.argv[2:])
+"""
+NUMERICAL = ("numpy", "scipy", "numba", "llvmlite", "pandas", "matplotlib", "cvxpy", "clarabel", "filterpy", "threadpoolctl")
+
+
+@pytest.mark.slow
+def test_parsing_the_workflow_loads_no_numerical_library() -> None:
+    run = subprocess.run(
+        [sys.executable, "-c", PARSE_ONLY, ",".join(NUMERICAL), "--dry-run", "--configfile", "config/ci.yaml"],
+        capture_output=True, text=True, timeout=300, cwd=ROOT,
+    )  # fmt: skip
+    assert run.returncode == 0, run.stdout + run.stderr
+    lines = dict(line.split(" ", 1) for line in run.stdout.splitlines() if line.startswith(("NUMERICAL ", "ARHC ")))
+    assert lines["NUMERICAL"] == "[]"
+    loaded = set(ast.literal_eval(lines["ARHC"]))
+    assert not {m for m in loaded if m.startswith("arhc.sim.") and m != "arhc.sim.validate"}, loaded
+    assert "arhc.report.paper_readings" not in loaded and "arhc.report.claims" not in loaded

@@ -7,7 +7,7 @@ rule aggregate:
     """Tidy per-leg frame of one scenario and the effective parameters of its settings."""
     input:
         runs=lambda wildcards: run_files(wildcards.scenario),
-        code=code("report/aggregate"),
+        code=code("aggregate.py"),
     output:
         legs="results/aggregate/{scenario}/legs.csv",
         timing="results/aggregate/{scenario}/timing.csv",  # the legs' CPU/wall seconds (aggregate.write_legs)

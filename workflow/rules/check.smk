@@ -10,7 +10,7 @@ rule compare:
         bands=repo(config["regression_bands"]),
         reruns=[rerun for rerun, _ in RERUNS],
         batch_runs=[batch for _, batch in RERUNS],
-        code=code("report/tolerance", "report/aggregate"),
+        code=code("compare.py"),
     output:
         cells=report(
             "report/data/compare/cells.csv",
@@ -41,7 +41,7 @@ rule claims:
         paper=repo(config["paper_values"]),
         traces=[path for scenario in SCENARIOS for path in trace_files(scenario, KEPT_TRACE)],
         trace_results=[path for scenario in SCENARIOS for path in trace_files(scenario, KEPT_TRACE_RESULT)],
-        code=code("report/claims", "report/aggregate", "run_result", "sim/sensors", "sim/dynamics", "sim/bearings_only"),
+        code=code("claims.py"),
     output:
         report(
             "report/data/claims.csv",
@@ -70,7 +70,7 @@ rule check:
     input:
         cells="report/data/compare/cells.csv",
         reruns="report/data/compare/reruns.csv",
-        code=code("report/tolerance"),
+        code=code("check.py"),
     output:
         "results/check.txt",
     log:

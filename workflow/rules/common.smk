@@ -9,6 +9,7 @@
 import re
 from pathlib import Path
 
+from arhc.import_graph import closure
 from arhc.report import manifest
 
 
@@ -187,13 +188,16 @@ def _check_config():
                 f"config figures.{figure}: scenario {scenario}, settings {settings}, seed {run['seed']} "
                 f"must be listed in traces.{scenario}"
             )
-    from arhc.sim.missions import resolve_params
+    PARAMETER_CHECKS.extend(
+        (f"config scenarios.{scenario}.params", scenario, config["scenarios"][scenario]["params"])
+        for scenario in SCENARIOS
+    )
 
-    for scenario in SCENARIOS:
-        try:
-            resolve_params(scenario, config["scenarios"][scenario]["params"])
-        except ValueError as error:
-            raise ValueError(f"config scenarios.{scenario}.params: {error}") from None
+
+#: (where in the config, scenario, overrides) of every set of parameter overrides, checked
+#: together in one child process after the readings' (arhc/sim/validate.py): resolving them
+#: loads the numerical stack, which parsing the workflow does not.
+PARAMETER_CHECKS = []
 
 
 #: Figures drawn from traced runs (Figs. 5, 9-13) and from aggregates (Figs. 6-8), by id.
@@ -291,19 +295,16 @@ def benchmark_files():
 
 
 # Code inputs: a job re-runs when the `arhc` code behind its output changes (Snakemake's own
-# `code` trigger only sees the rule's script).  Simulations depend on the simulation wing
-# `arhc/sim` and the shared base `arhc/*.py`, never on `arhc/report`, so editing a figure,
-# table or claim never re-simulates.
-SIMULATION_CODE = sorted(str(path) for pattern in ("*.py", "sim/**/*.py") for path in Path(repo("arhc")).glob(pattern))
-
-
-def code(*modules):
-    """Source files of `arhc` modules or packages, e.g. code("report/aggregate", "report/claims")."""
-    files = []
-    for module in dict.fromkeys(modules):
-        package = Path(repo(f"arhc/{module}"))
-        files += sorted(str(path) for path in package.rglob("*.py")) if package.is_dir() else [f"{package}.py"]
-    return files
+# `code` trigger only sees the rule's script).  Derived, never listed: the modules the rule's
+# script runs, i.e. the static import closure of the script over the package
+# (arhc/import_graph.py, standard library only), plus arhc/numerics.py, which sets every job's
+# numerical environment.  A simulation therefore depends on `arhc/sim` and the base modules it
+# imports, never on `arhc/report` or `arhc/cli.py`; a figure on its own module.
+def code(script, *modules):
+    """Source files the rule's `script` (in workflow/scripts) runs, with `modules` it imports by a
+    computed name (workflow/scripts/figure.py), e.g. code("figure.py", "arhc.report.figures.fig05")."""
+    files = closure([repo(f"workflow/scripts/{script}")], modules) + [repo("arhc/numerics.py")]
+    return list(dict.fromkeys(files))
 
 
 #: Every file the pipeline makes (inputs of `all`, see the Snakefile).
@@ -334,7 +335,7 @@ ALL_PRODUCTS = [
 
 
 # -- readings (config `readings`, arhc/report/paper_readings.py) -------------------------------------------
-from arhc.report import paper_readings as readings_module
+from arhc.report import readings_config as readings_module
 
 READINGS = readings_module.readings_of(config["readings"])
 #: Scenarios whose claims read traces: their reading runs write a trace for every seed.
@@ -389,8 +390,6 @@ def reading_traces(reading, pattern=READING_TRACE):
 
 def _check_readings():
     """Readings of configured scenarios, seed blocks as the main grid's, overrides valid."""
-    from arhc.sim.missions import resolve_params
-
     for name, reading in READINGS.items():
         where = f"config readings.quantities.{reading.quantity}"
         seeds = reading.seeds
@@ -403,12 +402,10 @@ def _check_readings():
                     f"{where}.seeds: the reading's seeds must be seeds of the main grid of {scenario!r} (paired)"
                 )
             try:
-                resolve_params(
-                    scenario,
-                    readings_module.reading_params(config["scenarios"][scenario]["params"], reading, scenario),
-                )
+                overrides = readings_module.reading_params(config["scenarios"][scenario]["params"], reading, scenario)
             except ValueError as error:
                 raise ValueError(f"{where}.alternatives.{name}: {error}") from None
+            PARAMETER_CHECKS.append((f"{where}.alternatives.{name}", scenario, overrides))
     beside = config["figures"].get("reading_beside")
     if beside is not None and beside not in READINGS:
         raise ValueError(
@@ -420,6 +417,17 @@ try:
     _check_readings()
 except ValueError as error:
     config_check.refuse(error)
+
+
+def _check_parameters():
+    """Every scenario's and reading's overrides resolve (in a child process, arhc/sim/validate.py)."""
+    from arhc.sim.validate import problems_in_child
+
+    for where, error in problems_in_child(PARAMETER_CHECKS):
+        raise ValueError(f"{where}: {error}")
+
+
+_check_parameters()
 
 
 def reading_beside(scenario):

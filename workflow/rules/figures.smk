@@ -8,7 +8,7 @@ rule bearings_only_example:
     """The data of Figure 4: information, its velocity and acceleration in the bearings-only
     example (Sec. III), and the closest-approach times; the figure and the claims read them."""
     input:
-        code=code("sim/bearings_only", "sim/information", "atomic"),
+        code=code("bearings_only_example.py"),
     output:
         data=FIG04_DATA,
         cap_times=FIG04_CAP_TIMES,
@@ -28,7 +28,7 @@ rule fig04:
     input:
         data=FIG04_DATA,
         cap_times=FIG04_CAP_TIMES,
-        code=code("report/figures/fig04", "report/figures/common"),
+        code=code("figure.py", "arhc.report.figures.fig04"),
     output:
         report(
             "report/figures/fig04.png",
@@ -62,7 +62,7 @@ rule cost_compute_figure:
         without_info_reading_legs=lambda wildcards: without_info_legs(
             COST_COMPUTE_FIGURES[wildcards.figure].scenario, reading=True
         ),
-        code=code("report/figures/cost_compute", "report/figures/common"),
+        code=code("figure.py", "arhc.report.figures.cost_compute"),
     output:
         report(
             "report/figures/{figure}.png",
@@ -97,7 +97,7 @@ rule trace_figure:
     input:
         traces=lambda wildcards: traced_run(wildcards.figure),
         results=lambda wildcards: traced_run(wildcards.figure, KEPT_TRACE_RESULT),
-        code=lambda wildcards: code(f"report/figures/{wildcards.figure}", "report/figures/common"),
+        code=lambda wildcards: code("figure.py", f"arhc.report.figures.{wildcards.figure}"),
     output:
         report(
             "report/figures/{figure}.png",

@@ -17,7 +17,7 @@ for _scenario in sorted({scenario for reading in READINGS.values() for scenario 
         name:
             f"simulate_reading_{_scenario.replace('-', '_')}"
         input:
-            code=SIMULATION_CODE,
+            code=code("simulate.py"),
         output:
             **_outputs,
         log:
@@ -43,7 +43,7 @@ rule aggregate_reading:
     """Tidy per-leg frame of one reading's scenario (its copy in report/data/ is committed, as the main grid's)."""
     input:
         runs=lambda wildcards: reading_runs(wildcards.reading, wildcards.scenario),
-        code=code("report/aggregate"),
+        code=code("aggregate.py"),
     output:
         legs="results/aggregate/readings/{reading}/{scenario}/legs.csv",
         timing="results/aggregate/readings/{reading}/{scenario}/timing.csv",
@@ -70,7 +70,7 @@ rule default_reading_claims:
         paper=repo(config["paper_values"]),
         traces=[path for scenario in SCENARIOS for path in trace_files(scenario, KEPT_TRACE)],
         trace_results=[path for scenario in SCENARIOS for path in trace_files(scenario, KEPT_TRACE_RESULT)],
-        code=code("report/paper_readings", "report/claims", "report/aggregate"),
+        code=code("default_claims.py"),
     output:
         "results/readings/default/seeds{span}.csv",
     log:
@@ -107,7 +107,7 @@ rule reading_claims:
         tolerances=repo(config["tolerances"]),
         traces=[path for scenario in SCENARIOS for path in trace_files(scenario, KEPT_TRACE)],
         trace_results=[path for scenario in SCENARIOS for path in trace_files(scenario, KEPT_TRACE_RESULT)],
-        code=code("report/paper_readings", "report/agreement", "report/claims", "report/aggregate", "report/tolerance"),
+        code=code("reading_claims.py"),
     output:
         verdicts="results/readings/{reading}/verdicts.csv",
         cells="results/readings/{reading}/cells.csv",
@@ -135,7 +135,7 @@ rule readings_report:
         tables=expand("report/tables/{table}.csv", table=[t for t in readings_module.JUDGED_TABLES if t in TABLES]),
         tolerances=repo(config["tolerances"]),
         paper=repo(config["paper_values"]),
-        code=code("report/paper_readings", "report/agreement", "report/markdown_report"),
+        code=code("readings_report.py"),
     output:
         md="results/readings/report/readings.md",
         verdicts="results/readings/report/verdicts.csv",
@@ -203,7 +203,7 @@ rule closest_reading:
     scored combination and the best one, which the Snakefile merges into the config as the reading
     `closest` (commit both files)."""
     input:
-        code=SIMULATION_CODE + code("report/closest", "report/agreement", "report/paper_readings", "report/aggregate"),
+        code=code("closest_reading.py"),
         paper=repo(config["paper_values"]),
     output:
         log="report/data/closest_reading.csv",

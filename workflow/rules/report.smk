@@ -14,14 +14,7 @@ rule report_index:
         reruns="report/data/compare/reruns.csv",
         readings="report/data/readings/verdicts.csv",
         reading_cells="report/data/readings/cells.csv",
-        code=code(
-            "report/markdown_report",
-            "report/manifest",
-            "report/paper_readings",
-            "report/agreement",
-            "report/answer",
-            "report/tolerance",
-        ),
+        code=code("report.py"),
     output:
         "report/index.md",
         timing="report/timing.md",  # the run's date and job times: timing only (markdown_report.TIMING_PAGE)
@@ -45,9 +38,7 @@ rule report_description:
         cells="report/data/compare/cells.csv",
         reruns="report/data/compare/reruns.csv",
         readings="report/data/readings/verdicts.csv",
-        code=code(
-            "report/html_report", "report/markdown_report", "report/manifest", "report/answer", "report/tolerance"
-        ),
+        code=code("report_rst.py"),
     output:
         "report/workflow.rst",
     log:

@@ -24,7 +24,7 @@ rule scenario_params:
 rule simulate:
     """One block of seeds of one (scenario, setting): one result JSON per seed."""
     input:
-        code=SIMULATION_CODE,
+        code=code("simulate.py"),
     output:
         GRID_BLOCKS.outputs(RUN),
     log:
@@ -53,7 +53,7 @@ rule trace:
     """Re-run of one block of seeds writing a trace (.npz) per seed for figures and claims; the
     same results as the batch runs (checked).  Only the configured seeds of a block are kept."""
     input:
-        code=SIMULATION_CODE,
+        code=code("simulate.py"),
     output:
         traces=TRACE_BLOCKS.outputs(TRACE),
         runs=TRACE_BLOCKS.outputs(TRACE_RESULT),

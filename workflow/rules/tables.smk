@@ -5,7 +5,7 @@ rule table:
     """One of Tables 1-6: regenerated cells (mean, median, 95% CI) beside the paper's values."""
     input:
         unpack(table_inputs),
-        code=code("report/aggregate", "report/cost_bounds", "report/manifest"),
+        code=code("table.py"),
     output:
         csv=report(
             "report/tables/{table}.csv",
@@ -37,7 +37,7 @@ rule summary_table:
     input:
         legs="report/data/{scenario}/legs.csv",
         timing="report/data/{scenario}/timing.csv",
-        code=code("report/aggregate"),
+        code=code("summary_table.py"),
     output:
         csv=report(
             "report/tables/summary-{scenario}.csv",
