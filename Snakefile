@@ -60,12 +60,12 @@ except config_check.ConfigError as error:
 from arhc import numerics
 
 numerics.apply()
-# A fresh clone: every unchanged tracked file gets the time of its last commit, once, so the
-# committed products under report/ are newer than the code they were made with and nothing is
-# re-made for want of a meaningful time (arhc/checkout.py).
-from arhc.checkout import restore_commit_times
+# A fresh clone: its checkout times, in path order, would make committed products look older than
+# their scripts; once, unchanged tracked files get one time and report/ one second more, so a
+# fresh clone re-makes nothing that is committed (arhc/checkout.py).
+from arhc.checkout import order_fresh_checkout
 
-restore_commit_times(workflow.basedir)
+order_fresh_checkout(workflow.basedir)
 # Jobs import `arhc` from this checkout, also in a conda environment (workflow/envs/arhc.yaml);
 # an existing (optional, hence not an `envvars:` requirement) search path is kept after it.
 _search_path = "PYTHONPATH"
