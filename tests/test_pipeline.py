@@ -8,9 +8,11 @@ from __future__ import annotations
 
 import ast
 import copy
+import os
 import re
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -149,7 +151,7 @@ def test_workflow_is_snakefmt_formatted() -> None:
 
 def job_counts(output: str) -> dict[str, int]:
     table = output.split("Job stats:")[1].split("total")[0]
-    return {m.group(1): int(m.group(2)) for m in re.finditer(r"^(\w+)\s+(\d+)$", table, re.M)}
+    return {m.group(1): int(m.group(2)) for m in re.finditer(r"^([\w-]+)\s+(\d+)$", table, re.M)}
 
 
 @pytest.mark.slow
@@ -215,16 +217,87 @@ def test_every_reading_has_jobs_and_one_reading_seed_reruns_alone() -> None:
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("target", ["report/figures/fig06.png", "report/figures/fig05.png", "report/index.md"])
-def test_a_fresh_clone_rebuilds_without_simulating(tmp_path: Path, target: str) -> None:
-    """On a fresh clone (no results/, no metadata, checkout mtimes) a product is re-drawn from report/data/."""
+@pytest.mark.parametrize(
+    "target",
+    [["report/index.md"], ["report/figures/fig06.png"], ["report/figures/fig05.png"], ["report/figures/fig04.png"],
+     ["report/tables/table2.md"], ["report/tables/summary-nav-fixed.md"], ["--report", "x.html"]],
+)  # fmt: skip
+def test_a_fresh_clone_plans_nothing_and_changes_no_committed_file(tmp_path: Path, target: list[str]) -> None:
+    """On a fresh clone (no results/, no metadata, checkout times) a committed product is up to date:
+    no job of any kind is planned (so none of the simulating rules, simulate, trace, simulate_reading_*,
+    closest_reading), and the tracked files stay as committed."""
     clone = tmp_path / "clone"
     subprocess.run(["git", "clone", "--quiet", str(ROOT), str(clone)], check=True, timeout=120)
-    command = [SNAKEMAKE, "--directory", str(clone), "--snakefile", str(clone / "Snakefile"), "--dry-run", target]
-    run = subprocess.run(command, capture_output=True, text=True, timeout=300, cwd=clone)
+    run = subprocess.run([SNAKEMAKE, "--dry-run", *target], capture_output=True, text=True, timeout=300, cwd=clone)
     assert run.returncode == 0, run.stdout + run.stderr
     planned = job_counts(run.stdout) if "Job stats:" in run.stdout else {}
-    assert not {"simulate", "trace", "aggregate"} & set(planned), planned
+    assert planned == {}, planned
+    if target[0] != "--report":
+        assert "Nothing to be done" in run.stdout
+    status = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], capture_output=True, text=True, cwd=clone)
+    assert status.stdout == ""
+
+
+@pytest.fixture(scope="module")
+def completed_clone(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A clone in which the quick configuration has run: every output exists and is newer than the code.
+
+    The outputs are empty files (a dry run only compares times), all of one time; every tracked
+    file is 10 s older.
+    """
+    clone = tmp_path_factory.mktemp("completed") / "clone"
+    subprocess.run(["git", "clone", "--quiet", str(ROOT), str(clone)], check=True, timeout=120)
+    summary = subprocess.run([SNAKEMAKE, "--summary", "--configfile", "config/ci.yaml"], capture_output=True, text=True,
+                             timeout=300, cwd=clone, check=True).stdout  # fmt: skip
+    outputs = [line.split("\t")[0] for line in summary.splitlines()[1:] if line.strip()]
+    workdir = clone / yaml.safe_load((clone / "config/ci.yaml").read_text())["output_dir"]
+    now = time.time()
+    for output in outputs:
+        (workdir / output).parent.mkdir(parents=True, exist_ok=True)
+        (workdir / output).touch()
+        os.utime(workdir / output, (now, now))
+    tracked = subprocess.run(["git", "ls-files"], capture_output=True, text=True, cwd=clone, check=True).stdout.split()
+    for path in tracked:
+        os.utime(clone / path, (now - 10, now - 10))
+    return clone
+
+
+def planned_after_touching(clone: Path, path: str, *targets: str) -> dict[str, int]:
+    """Jobs a dry run plans once ``path`` is touched; its time is put back afterwards."""
+    file = clone / path
+    before = file.stat().st_mtime
+    file.touch()
+    try:
+        run = subprocess.run([SNAKEMAKE, "--dry-run", "--configfile", "config/ci.yaml", *targets], capture_output=True,
+                             text=True, timeout=300, cwd=clone)  # fmt: skip
+        assert run.returncode == 0, run.stdout + run.stderr
+        return job_counts(run.stdout) if "Job stats:" in run.stdout else {}
+    finally:
+        os.utime(file, (before, before))
+
+
+@pytest.mark.slow
+def test_a_completed_run_plans_nothing_and_touching_the_cli_changes_that_not(completed_clone: Path) -> None:
+    assert planned_after_touching(completed_clone, "README.md") == {}
+    assert planned_after_touching(completed_clone, "arhc/cli.py") == {}  # no rule's script runs the CLI
+
+
+@pytest.mark.slow
+def test_touching_a_figure_module_plans_only_that_figure(completed_clone: Path) -> None:
+    assert planned_after_touching(completed_clone, "arhc/report/figures/fig05.py", "figures") == {"trace_figure": 1}
+    assert planned_after_touching(completed_clone, "arhc/report/figures/cost_compute.py", "figures") == {"cost_compute_figure": 3}
+
+
+@pytest.mark.slow
+def test_touching_the_slam_plans_every_simulation(completed_clone: Path) -> None:
+    planned = planned_after_touching(completed_clone, "arhc/sim/slam.py")
+    run = subprocess.run([SNAKEMAKE, "--dry-run", "--forceall", "--configfile", "config/ci.yaml"], capture_output=True,
+                         text=True, timeout=300, cwd=completed_clone)  # fmt: skip
+    every = job_counts(run.stdout)
+    simulating = {rule for rule in every if rule in ("simulate", "trace", "closest_reading") or rule.startswith("simulate_reading_")}
+    assert {"simulate", "trace"} <= simulating and any(rule.startswith("simulate_reading_") for rule in simulating)
+    assert {rule: planned.get(rule) for rule in simulating} == {rule: every[rule] for rule in simulating}
+    assert "bearings_only_example" not in planned  # Fig. 4's example does not use the SLAM
 
 
 PARSE_ONLY = """
