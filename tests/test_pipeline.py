@@ -268,7 +268,7 @@ def planned_after_touching(clone: Path, path: str, *targets: str) -> dict[str, i
     before = file.stat().st_mtime
     file.touch()
     try:
-        run = subprocess.run([SNAKEMAKE, "--dry-run", "--configfile", "config/ci.yaml", *targets], capture_output=True,
+        run = subprocess.run([SNAKEMAKE, "--dry-run", *targets, "--configfile", "config/ci.yaml"], capture_output=True,
                              text=True, timeout=300, cwd=clone)  # fmt: skip
         assert run.returncode == 0, run.stdout + run.stderr
         return job_counts(run.stdout) if "Job stats:" in run.stdout else {}
@@ -284,8 +284,10 @@ def test_a_completed_run_plans_nothing_and_touching_the_cli_changes_that_not(com
 
 @pytest.mark.slow
 def test_touching_a_figure_module_plans_only_that_figure(completed_clone: Path) -> None:
-    assert planned_after_touching(completed_clone, "arhc/report/figures/fig05.py", "figures") == {"trace_figure": 1}
-    assert planned_after_touching(completed_clone, "arhc/report/figures/cost_compute.py", "figures") == {"cost_compute_figure": 3}
+    # the target rule `figures` (no job of its own) is listed beside the one figure job
+    assert planned_after_touching(completed_clone, "arhc/report/figures/fig05.py", "figures") == {"trace_figure": 1, "figures": 1}
+    assert planned_after_touching(completed_clone, "arhc/report/figures/cost_compute.py", "figures") == {
+        "cost_compute_figure": 3, "figures": 1}
 
 
 @pytest.mark.slow
