@@ -59,7 +59,7 @@ rule report_pages:
         claims="report/data/claims.csv",
         cells="report/data/compare/cells.csv",
         reruns="report/data/compare/reruns.csv",
-        code=code("report/html_report", "report/manifest", "report/tolerance", "report/answer"),
+        code=code("report_pages.py"),
     output:
         claims=report(
             "report/html/claims.html",
@@ -87,7 +87,7 @@ rule table_page:
     """report/html/<table>.html: one of Tables 1-6 beside the paper, a page of the HTML report."""
     input:
         table="report/tables/{table}.csv",
-        code=code("report/html_report", "report/manifest", "report/tolerance", "report/answer"),
+        code=code("table_page.py"),
     output:
         report(
             "report/html/{table}.html",
