@@ -26,7 +26,10 @@ SNAKEMAKE = str(Path(sys.executable).with_name("snakemake"))
 
 
 def full_config() -> dict:
-    return yaml.safe_load((ROOT / "config/config.yaml").read_text())
+    """config/config.yaml with config/closest_reading.yaml merged over it, as the Snakefile does."""
+    config = yaml.safe_load((ROOT / "config/config.yaml").read_text())
+    closest = ROOT / "config/closest_reading.yaml"
+    return merged(config, yaml.safe_load(closest.read_text()) or {}) if closest.exists() else config
 
 
 def merged(base: dict, overlay: dict) -> dict:
