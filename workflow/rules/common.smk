@@ -317,7 +317,11 @@ ALL_PRODUCTS = [
     # the aggregates themselves too, not only their kept copies: after an aggregate failed on a
     # damaged result, the next run tries it again (and names the file again) instead of building
     # from the kept copy of an earlier run
-    *[f"results/aggregate/{scenario}/{name}" for scenario in SCENARIOS for name in ("legs.csv", "timing.csv", "params.json")],
+    *[
+        f"results/aggregate/{scenario}/{name}"
+        for scenario in SCENARIOS
+        for name in ("legs.csv", "timing.csv", "params.json")
+    ],
     *[f"report/tables/{table}.{ext}" for table in TABLES for ext in ("csv", "md")],
     *[f"report/tables/summary-{scenario}.{ext}" for scenario in SCENARIOS for ext in ("csv", "md")],
     *[f"report/tables/summary-{scenario}-timing.{ext}" for scenario in SCENARIOS for ext in ("csv", "md")],
