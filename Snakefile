@@ -135,7 +135,6 @@ rule all:
     default_target: True
     input:
         "report/index.md",
-        "report/timing.md",
         ALL_PRODUCTS,
         READING_PRODUCTS,
 

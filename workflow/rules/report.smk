@@ -3,7 +3,8 @@
 
 
 rule report_index:
-    """report/index.md: every table and figure, assumptions, claims, versions, machine, wall time."""
+    """report/index.md: every table and figure, assumptions, claims, versions, machine; and report/timing.md
+    beside it (the run's date and job times, timing only; not a declared output until a full run commits it)."""
     input:
         tables=expand("report/tables/{table}.md", table=TABLES),
         summaries=expand("report/tables/summary-{scenario}.md", scenario=SCENARIOS),
@@ -17,7 +18,6 @@ rule report_index:
         code=code("report.py"),
     output:
         "report/index.md",
-        timing="report/timing.md",  # the run's date and job times: timing only (markdown_report.TIMING_PAGE)
     log:
         "logs/report.log",
     conda:
