@@ -70,7 +70,8 @@ def test_schema_rejects_and_names(overlay: dict, named: str) -> None:
 
 
 def snakemake(*args: str, configfile: Path | None = None) -> subprocess.CompletedProcess:
-    command = [SNAKEMAKE, "--directory", str(ROOT), "--snakefile", str(ROOT / "Snakefile"), *args]
+    # `--quiet host`: the profile's `quiet: [host, rules]` would hide the rule blocks these tests read
+    command = [SNAKEMAKE, "--directory", str(ROOT), "--snakefile", str(ROOT / "Snakefile"), "--quiet", "host", *args]
     if configfile is not None:
         command += ["--configfile", str(configfile)]
     return subprocess.run(command, capture_output=True, text=True, timeout=300, cwd=ROOT)
