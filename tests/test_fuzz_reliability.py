@@ -385,3 +385,22 @@ def test_a_zip_that_is_not_a_trace_is_named(tmp_path: Path) -> None:
         archive.writestr("other.txt", "not an array")
     with pytest.raises(DamagedResult, match=r"x\.npz: not a complete trace"):
         load_trace(path)
+
+
+def test_a_readings_cells_file_may_hold_no_rows_but_not_be_cut(tmp_path: Path) -> None:
+    """A reading of a scenario without paper tables (the standoff) has no table cells: its
+    cells.csv is a header alone, which is complete; without its header it is still damaged."""
+    from arhc.report import checked_files
+
+    cells = tmp_path / "results" / "readings" / "standoff-speed-16" / "cells.csv"
+    cells.parent.mkdir(parents=True)
+    cells.write_text("cell,value,ci_low,ci_high\n")
+    assert checked_files.read_csv(cells).empty
+    cells.write_text("")
+    with pytest.raises(checked_files.DamagedFile, match="empty"):
+        checked_files.read_csv(cells)
+    main_cells = tmp_path / "report" / "data" / "compare" / "cells.csv"
+    main_cells.parent.mkdir(parents=True)
+    main_cells.write_text("cell,value\n")
+    with pytest.raises(checked_files.DamagedFile):
+        checked_files.read_csv(main_cells)

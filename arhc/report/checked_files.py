@@ -97,8 +97,11 @@ def expected_grid(path: str | Path) -> tuple[str, list[str], list[int]] | None:
     return None
 
 
-def _structure(path: Path, columns: Mapping[str, str]) -> str:
-    """The text of a CSV whose lines all have the header's fields; the problem otherwise."""
+def _structure(path: Path, columns: Mapping[str, str], may_be_empty: bool = False) -> str:
+    """The text of a CSV whose lines all have the header's fields; the problem otherwise.
+
+    ``may_be_empty``: a header without rows is a complete file (a reading's table cells, when none
+    of its scenarios has a table with paper values, e.g. the standoff's)."""
     try:
         text = path.read_text(encoding="utf-8")
     except UnicodeDecodeError:
@@ -120,7 +123,7 @@ def _structure(path: Path, columns: Mapping[str, str]) -> str:
     for number, row in enumerate(rows[1:], start=2):
         if len(row) != len(header):
             raise damaged(path, f"line {number} has {len(row)} fields, the header {len(header)} (cut short or edited)")
-    if len(rows) < 2:
+    if len(rows) < 2 and not may_be_empty:
         raise damaged(path, "no rows")
     return text
 
@@ -144,10 +147,10 @@ def _kinds(path: Path, frame: pd.DataFrame, columns: Mapping[str, str]) -> None:
             raise damaged(path, f"column {column!r} of line {row + 2} is {frame[column].iloc[row]!r}, not a {kind}")
 
 
-def read_checked(path: str | Path, columns: Mapping[str, str]) -> pd.DataFrame:
+def read_checked(path: str | Path, columns: Mapping[str, str], may_be_empty: bool = False) -> pd.DataFrame:
     """A CSV with at least ``columns`` (name -> kind), each of its kind, complete (module docstring)."""
     path = Path(path)
-    text = _structure(path, columns)
+    text = _structure(path, columns, may_be_empty)
     frame = pd.read_csv(io.StringIO(text))
     _kinds(path, frame, columns)
     return frame
@@ -252,6 +255,11 @@ def read_table(path: str | Path) -> pd.DataFrame:
     return read_checked(path, TABLE_COLUMNS)
 
 
+def read_reading_cells(path: str | Path) -> pd.DataFrame:
+    """A reading's table cells (``readings/<reading>/cells.csv``): complete, possibly without rows."""
+    return read_checked(path, {}, may_be_empty=True)
+
+
 #: Readers by the end of a file's path (the pipeline's layout); any other CSV is checked for its structure.
 _READERS = (
     (re.compile(r"(?:^|/)legs\.csv$"), read_legs),
@@ -259,6 +267,7 @@ _READERS = (
     (re.compile(r"(?:^|/)compare/cells\.csv$"), read_cells),
     (re.compile(r"(?:^|/)compare/reruns\.csv$"), read_reruns),
     (re.compile(r"(?:^|/)tables/table[0-9]+\.csv$"), read_table),
+    (re.compile(r"(?:^|/)readings/[a-z0-9-]+/cells\.csv$"), read_reading_cells),
 )
 
 
