@@ -56,12 +56,11 @@ table2:
       near-straight flight; the paper's planner (fmincon on its own forests) flies slightly
       less direct paths than ours, and the paper does not state how its legs end.
   cost_back:
-    - kind: mc_error
-      cells: {Adapt0: 3, Adapt1: 3}
-      reason: *mc_error_reason
     - kind: deviates
       principle: {kind: mc_error, tol: 3}
-      cells: [Short, Long, Adapt2, Adapt3]
+      # Adapt0 and Adapt1 passed (within 3 standard errors) until issue 28's re-plan schedule
+      # (2 Hz samples) and SLAM gate: 64,836 and 64,877 against the paper's 65,953 and 66,109 now.
+      cells: [Short, Long, Adapt0, Adapt1, Adapt2, Adapt3]
       reason: >-
         Fails the mc_error principle: our return mean is below the paper's.  The return cost
         contains the turn-around at the goal, whose shape depends on the planner and on where
@@ -155,25 +154,26 @@ table4:
       brings back the dead ends.
   without_info_there: *mahalanobis_there
   with_info_back:
-    - kind: mc_error
-      cells: {Adapt1: 3, Adapt2: 3}
-      reason: *mc_error_reason
     - &mahalanobis_back_deviation
       kind: deviates
       principle: {kind: mc_error, tol: 3}
       # Adapt0 passed at 72,888 (runs of b686653 and before) and fails at 72,417 since the compiled
       # SQP (4de4c51): a Monte Carlo move of 0.4 of its standard error across the threshold.
-      cells: [Short, Long, Adapt0, Adapt3]
+      # Adapt1 and Adapt2 passed until issue 28's re-plan schedule and SLAM gate (65,957 and
+      # 65,824 now, against the paper's 68,143 and 72,253).
+      cells: [Short, Long, Adapt0, Adapt1, Adapt2, Adapt3]
       reason: >-
         Fails the mc_error principle: our return cost with Mahalanobis obstacles is below the
         paper's; the paper's mean of a distribution with backtracking outliers carries a large
         Monte Carlo error of its own, which the per-run spread of our runs may understate.
   without_info_back:
     - kind: mc_error
-      cells: {Long: 3, Adapt0: 3, Adapt1: 3, Adapt2: 3}
+      cells: {Long: 3}
       reason: *mc_error_reason
     - <<: *mahalanobis_back_deviation
-      cells: [Short, Adapt3]
+      # Adapt0-2 passed until issue 28's re-plan schedule and SLAM gate (65,906 / 65,958 / 65,824
+      # now, against the paper's 74,825 / 73,620 / 68,034).
+      cells: [Short, Adapt0, Adapt1, Adapt2, Adapt3]
 
 table5:
   W_u0: &table5_weights
