@@ -231,6 +231,12 @@ def is_timing(key: str) -> bool:
     return key in ("comp_s", "wall_s") or key.endswith("_cpu_s")
 
 
+def is_timing_column(column: str) -> bool:
+    """A legs-frame column or summary metric that measures time: a timing key, or its run total
+    (``run_comp_s``)."""
+    return is_timing(str(column).removeprefix("run_"))
+
+
 def differences(old: Any, new: Any, where: str = "", allow_new: bool = False) -> list[str]:
     """Every difference between two run results (JSON values), timing keys aside.
 

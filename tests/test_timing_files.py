@@ -13,7 +13,7 @@ import pytest
 
 from arhc.report import aggregate
 from arhc.report.checked_files import DamagedFile
-from arhc.run_result import is_timing
+from arhc.run_result import is_timing, is_timing_column
 
 DATA = Path(__file__).resolve().parent.parent / "report" / "data"
 
@@ -86,7 +86,7 @@ def test_summaries_of_perturbed_timing_differ_only_in_their_timing_files(tmp_pat
     assert written["a"][:2] == written["b"][:2]  # summary CSV and Markdown: byte-identical
     assert written["a"][2] != written["b"][2] and written["a"][3] != written["b"][3]
     main, timing = pd.read_csv(tmp_path / "a.csv"), pd.read_csv(tmp_path / "a.timing.csv")
-    assert not main["metric"].map(aggregate.is_timing_metric).any()
+    assert not main["metric"].map(is_timing_column).any()
     assert set(timing["metric"]) == {"comp_s", "run_comp_s", "wall_s"}
     assert "comp_s [s] mean (median)" in (tmp_path / "a.timing.md").read_text()
 

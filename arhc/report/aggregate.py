@@ -24,7 +24,7 @@ from arhc.atomic import write_text
 from arhc.report.cost_bounds import there_and_back_bounds
 from arhc.report.manifest import TABLES
 from arhc.report.statistics import COMPUTE_MEASURES, Bootstrap, format_interval, format_number
-from arhc.run_result import is_timing
+from arhc.run_result import is_timing_column
 from arhc.report.checked_files import TIMING_FILE, read_csv
 
 
@@ -89,7 +89,7 @@ def rows_differing_from(new: pd.DataFrame, committed: pd.DataFrame) -> tuple[int
     and a description of each difference; a row of ``new`` missing from ``committed`` differs.
     """
     index = ["setting", "seed", "leg"]
-    values = [c for c in new.columns if c not in KEYS and not is_timing(c.removeprefix("run_"))]
+    values = [c for c in new.columns if c not in KEYS and not is_timing_column(c)]
     reference = committed.set_index(index)
     out = []
     for row in new.to_dict("records"):
@@ -420,8 +420,8 @@ def read_frame(path: str | Path) -> pd.DataFrame:
 
 
 def timing_columns(frame: pd.DataFrame) -> list[str]:
-    """Columns of a legs frame that measure time on this machine (``arhc.run_result.is_timing``)."""
-    return [c for c in frame.columns if c not in KEYS and is_timing(c.removeprefix("run_"))]
+    """Columns of a legs frame that measure time on this machine (``arhc.run_result.is_timing_column``)."""
+    return [c for c in frame.columns if c not in KEYS and is_timing_column(c)]
 
 
 def write_legs(frame: pd.DataFrame, path: str | Path) -> Path:
@@ -448,11 +448,6 @@ def write_table(cells: pd.DataFrame, csv_path: str | Path, md_path: str | Path) 
     write_text(md_path, cells_markdown(cells))
 
 
-def is_timing_metric(metric: str) -> bool:
-    """A summary metric (a legs column, maybe ``run_`` prefixed) that measures time on this machine."""
-    return is_timing(str(metric).removeprefix("run_"))
-
-
 def write_summary(
     summary: pd.DataFrame,
     csv_path: str | Path,
@@ -461,8 +456,8 @@ def write_summary(
     timing_md: str | Path | None = None,
 ) -> None:
     """A summary as CSV + Markdown; with ``timing_csv`` / ``timing_md``, its timing metrics (CPU and
-    wall seconds, :func:`is_timing_metric`) go there instead, so the main files hold no timing."""
-    timing = summary["metric"].map(is_timing_metric)
+    wall seconds, :func:`arhc.run_result.is_timing_column`) go there instead, so the main files hold no timing."""
+    timing = summary["metric"].map(is_timing_column)
     main = summary[~timing] if timing_csv is not None else summary
     write_frame(main, csv_path)
     write_text(md_path, summary_markdown(main))

@@ -26,7 +26,7 @@ from typing import Any
 
 import pandas as pd
 
-from arhc.run_result import LEG_KEYS, DamagedResult, is_timing
+from arhc.run_result import LEG_KEYS, DamagedResult, is_timing_column
 
 #: Column kinds: ``text`` (a non-empty name), ``note`` (any text, may be empty), ``number``
 #: (empty is NaN), ``count`` (a whole number), ``flag`` (True/False).
@@ -210,7 +210,7 @@ def _with_timing(path: Path, frame: pd.DataFrame) -> pd.DataFrame:
     (checked on the keys); a frame that holds timing itself, or has no timing file, as it is."""
     timing_path = path.with_name(TIMING_FILE)
     keys = ["scenario", "setting", "seed", "leg"]
-    if not timing_path.exists() or any(is_timing(c.removeprefix("run_")) for c in frame.columns):
+    if not timing_path.exists() or any(map(is_timing_column, frame.columns)):
         return frame
     timing = read_checked(timing_path, {key: LEGS_COLUMNS[key] for key in keys})
     if len(timing) != len(frame) or not timing[keys].astype(str).equals(frame[keys].astype(str)):

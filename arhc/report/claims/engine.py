@@ -53,7 +53,7 @@ from numpy.typing import NDArray
 
 from arhc.report.statistics import Bootstrap, format_number
 from arhc.report.checked_files import read_csv
-from arhc.run_result import is_timing, load_traced_run
+from arhc.run_result import is_timing_column, load_traced_run
 from arhc.sim.bearings_only import read_cap_times
 
 HOLDS, FAILS, INCONCLUSIVE, NOT_EVALUATED = "holds", "does not hold", "inconclusive", "not evaluated"
@@ -229,7 +229,7 @@ class Test:
 def role_of(*metrics: str) -> str:
     """TIMING for a test that reads a timing column (CPU or wall seconds, ``run_`` prefixed or
     not), else DECIDES."""
-    return TIMING if any(is_timing(metric.removeprefix("run_")) for metric in metrics) else DECIDES
+    return TIMING if any(map(is_timing_column, metrics)) else DECIDES
 
 
 class Comparison(Protocol):
