@@ -11,8 +11,9 @@ from __future__ import annotations
 
 import json
 import re
+import shutil
 import zipfile
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from dataclasses import MISSING, asdict, dataclass, fields
 from pathlib import Path
 from typing import Any
@@ -126,11 +127,14 @@ def _misplaced(path: Path, found: tuple[Any, Any, Any], named: tuple[str, str, i
     )
 
 
-def _problem(result: Any) -> str | None:
-    """What is wrong with a parsed result, or ``None``."""
+def _problem(result: Any, timing: bool = True) -> str | None:
+    """What is wrong with a parsed result, or ``None``; without ``timing``, timing keys may be missing
+    (a committed copy, :func:`without_timing`)."""
     if not isinstance(result, dict):
         return "not a JSON object"
     for key, kind in RUN_KEYS.items():
+        if key not in result and not timing and is_timing(key):
+            continue
         if key not in result:
             return f"key {key!r} missing"
         if not isinstance(result[key], kind) or (kind is int and isinstance(result[key], bool)):
@@ -141,6 +145,8 @@ def _problem(result: Any) -> str | None:
         if not isinstance(leg, dict):
             return f"legs[{i}] is not an object"
         for key, kind in LEG_KEYS.items():
+            if key not in leg and not timing and is_timing(key):
+                continue
             if key not in leg:
                 return f"legs[{i}].{key} missing"
             if not isinstance(leg[key], kind) or (kind is int and isinstance(leg[key], bool)):
@@ -148,8 +154,9 @@ def _problem(result: Any) -> str | None:
     return None
 
 
-def load_run(path: str | Path) -> dict[str, Any]:
-    """One run result from its JSON file, checked against the contract.
+def load_run(path: str | Path, timing: bool = True) -> dict[str, Any]:
+    """One run result from its JSON file, checked against the contract; without ``timing``, a result
+    without its timing keys is complete too (the committed copies, :func:`without_timing`).
 
     Raises
     ------
@@ -160,7 +167,7 @@ def load_run(path: str | Path) -> dict[str, Any]:
     path = Path(path)
     try:
         result = json.loads(path.read_text())
-        problem = _problem(result)
+        problem = _problem(result, timing)
     except (OSError, UnicodeDecodeError, json.JSONDecodeError) as error:
         problem = str(error)
     if problem is not None:
@@ -199,7 +206,8 @@ def load_trace(path: str | Path) -> dict[str, NDArray[Any]]:
 def load_traced_run(trace: str | Path, result: str | Path) -> tuple[dict[str, NDArray[Any]], dict[str, Any]]:
     """A trace and the result JSON of the same run, each checked, and checked against each other.
 
-    The one loader of traced runs (figures, claims).  A trace names its run
+    The one loader of traced runs (figures, claims); the result may be a committed copy without
+    its timing keys (:func:`without_timing`).  A trace names its run
     (:func:`trace_arrays`); one written before it did is matched by its flight time instead: the
     time of its last step is the flown time of the result's legs (within two 20 Hz steps).
 
@@ -209,7 +217,7 @@ def load_traced_run(trace: str | Path, result: str | Path) -> tuple[dict[str, ND
         naming the file and the fix (delete it and rerun); :class:`MisplacedResult` when the
         trace is another run's.
     """
-    arrays, run = load_trace(trace), load_run(result)
+    arrays, run = load_trace(trace), load_run(result, timing=False)
     found = (run["scenario"], run["setting"], run["seed"])
     if all(key in arrays for key in TRACE_IDENTITY):
         traced = tuple(arrays[key].item() for key in TRACE_IDENTITY)
@@ -262,3 +270,50 @@ def differences(old: Any, new: Any, where: str = "", allow_new: bool = False) ->
 def load_runs(paths: Iterable[str | Path]) -> list[dict[str, Any]]:
     """Every run result of ``paths``, each checked (:func:`load_run`)."""
     return [load_run(path) for path in paths]
+
+
+def without_timing(value: Any) -> Any:
+    """A run result (any JSON value) without its timing keys (:func:`is_timing`), at every level.
+
+    The committed copies of traced runs (``report/data/{runs,traces}``) are kept so: two runs of
+    the same seeds give bit-identical results apart from these keys, so the copies do not change.
+    """
+    if isinstance(value, dict):
+        return {key: without_timing(item) for key, item in value.items() if not is_timing(key)}
+    if isinstance(value, list):
+        return [without_timing(item) for item in value]
+    return value
+
+
+def keep_without_timing(sources: Sequence[str | Path], copies: Sequence[str | Path]) -> None:
+    """Copy each of ``sources`` to the same place in ``copies``: a run result's JSON checked and
+    :func:`without_timing`, any other file (a trace) as it is."""
+    from arhc.atomic import json_writer, write_atomic  # noqa: PLC0415 (only this command writes)
+
+    if len(sources) != len(copies):
+        raise ValueError(f"{len(sources)} sources but {len(copies)} copies")
+    for source, copy in zip(sources, copies, strict=True):
+        if str(source).endswith(".json"):
+            write_atomic(copy, json_writer(without_timing(load_run(source, timing=False))))
+        else:
+            shutil.copyfile(source, copy)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``python -m arhc.run_result keep SOURCE... COPY...``: :func:`keep_without_timing` (the first half
+    of the paths are the sources, the second half their copies; workflow/rules/keep.smk)."""
+    import argparse  # noqa: PLC0415
+
+    parser = argparse.ArgumentParser(prog="python -m arhc.run_result", description=main.__doc__)
+    parser.add_argument("command", choices=["keep"])
+    parser.add_argument("paths", nargs="+", help="the sources, then as many copies")
+    args = parser.parse_args(argv)
+    if len(args.paths) % 2:
+        parser.error(f"an even number of paths (sources, then copies), not {len(args.paths)}")
+    half = len(args.paths) // 2
+    keep_without_timing(args.paths[:half], args.paths[half:])
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -25,7 +25,7 @@ from arhc.report.cost_bounds import there_and_back_bounds
 from arhc.report.manifest import TABLES
 from arhc.report.statistics import COMPUTE_MEASURES, Bootstrap, format_interval, format_number
 from arhc.run_result import is_timing_column
-from arhc.report.checked_files import TIMING_FILE, read_csv
+from arhc.report.checked_files import TIMING_FILE, read_csv, timing_sibling
 
 
 #: Top-level result keys that are not per-run numbers.
@@ -39,6 +39,12 @@ WEIGHT_COLUMNS = {"w_u0": "W_u0", "w_nav0": "W_nav0", "w_goal": "W_goal", "w_saf
 #: The paper's is Matlab CPU seconds of an interpreted cost loop (one pass over the stages per
 #: evaluation): ``stage_evaluations`` counts that work; ``comp_s`` is this implementation's CPU.
 DERIVED_COLUMNS = {"table2": tuple(f"{m.column}_{leg}_ratio" for m in COMPUTE_MEASURES for leg in ("there", "back"))}
+#: Table columns whose cells are CPU seconds or their ratios (a compute measure that is timing):
+#: they go to the table's timing file (:func:`write_table`), never beside the simulated cells.
+TIMING_CELL_COLUMNS = frozenset(
+    f"{m.column}_{leg}{suffix}" for m in COMPUTE_MEASURES if is_timing_column(m.metric) for leg in ("there", "back")
+    for suffix in ("", "_ratio")
+)
 CELL_COLUMNS = [
     "table", "row", "column", "statistic", "value", "paper", "n", "mean", "median", "std", "ci_low", "ci_high",
     "p025", "p975", "lower_bound", "reached",
@@ -414,9 +420,10 @@ def write_frame(frame: pd.DataFrame, path: str | Path) -> None:
     write_text(path, frame.to_csv(index=False))
 
 
-def read_frame(path: str | Path) -> pd.DataFrame:
-    """A CSV the pipeline wrote, checked by its kind (``arhc.report.checked_files.read_csv``)."""
-    return read_csv(path)
+def read_frame(path: str | Path, timing: bool = False) -> pd.DataFrame:
+    """A CSV the pipeline wrote, checked by its kind (``arhc.report.checked_files.read_csv``); with
+    ``timing``, the timing rows beside claims, cells and tables too."""
+    return read_csv(path, timing=timing)
 
 
 def timing_columns(frame: pd.DataFrame) -> list[str]:
@@ -442,10 +449,37 @@ def write_json(obj: Any, path: str | Path) -> None:
     write_text(path, json.dumps(obj, indent=1, sort_keys=True) + "\n")
 
 
-def write_table(cells: pd.DataFrame, csv_path: str | Path, md_path: str | Path) -> None:
-    """A table as CSV (one row per cell) and Markdown (wide)."""
-    write_frame(cells, csv_path)
-    write_text(md_path, cells_markdown(cells))
+def is_timing_cell(name: str) -> bool:
+    """A table cell (``table.row.column`` or a column) of CPU seconds: :data:`TIMING_CELL_COLUMNS`."""
+    return str(name).rsplit(".", 1)[-1] in TIMING_CELL_COLUMNS
+
+
+def write_split(frame: pd.DataFrame, timing: pd.Series, path: str | Path, timing_path: str | Path | None = None) -> None:
+    """``frame``'s rows as CSV at ``path`` without those ``timing`` marks, which go to
+    ``timing_path`` (default: ``arhc.report.checked_files.timing_sibling``), so that a second run
+    of the same seeds rewrites the timing file only."""
+    timing = timing.astype(bool).to_numpy()
+    write_frame(frame[~timing], path)
+    write_frame(frame[timing], timing_path if timing_path is not None else timing_sibling(path))
+
+
+def write_table(
+    cells: pd.DataFrame,
+    csv_path: str | Path,
+    md_path: str | Path,
+    timing_csv: str | Path | None = None,
+    timing_md: str | Path | None = None,
+) -> None:
+    """A table as CSV (one row per cell) and Markdown (wide); with ``timing_csv`` / ``timing_md``,
+    its CPU-second cells (:func:`is_timing_cell`) go there instead, so the main files hold no timing."""
+    timing = cells["column"].map(is_timing_cell)
+    main = cells[~timing] if timing_csv is not None else cells
+    write_frame(main, csv_path)
+    write_text(md_path, cells_markdown(main))
+    if timing_csv is not None:
+        write_frame(cells[timing], timing_csv)
+    if timing_md is not None:
+        write_text(timing_md, cells_markdown(cells[timing]) if timing.any() else "No cell of this table is timing.\n")
 
 
 def write_summary(

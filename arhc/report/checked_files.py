@@ -57,6 +57,25 @@ TABLE_COLUMNS = {"table": TEXT, "row": TEXT, "column": TEXT, "statistic": NOTE, 
 #: the CPU and wall seconds move with the machine, so a second run of the same seeds rewrites it only.
 TIMING_FILE = "timing.csv"
 
+
+
+def timing_sibling(path: str | Path) -> Path:
+    """The file beside ``path`` that holds its timing rows: ``claims.csv`` -> ``claims-timing.csv``,
+    ``table2.md`` -> ``table2-timing.md`` (:func:`arhc.report.aggregate.write_split`)."""
+    path = Path(path)
+    return path.with_name(f"{path.stem}-timing{path.suffix}")
+
+
+def with_timing_rows(path: str | Path, frame: pd.DataFrame, columns: Mapping[str, str]) -> pd.DataFrame:
+    """``frame`` (read from ``path``) and the rows of its :func:`timing_sibling`, checked for
+    ``columns``, appended (the frame as it is where there is no such file)."""
+    sibling = timing_sibling(path)
+    if not sibling.exists():
+        return frame
+    timing = read_checked(sibling, columns, may_be_empty=True)
+    return pd.concat([frame, timing], ignore_index=True) if len(timing) else frame
+
+
 _FIX = "delete it and rerun the workflow to re-create it (a committed copy under report/: git checkout -- <file>)"
 _LEGS_PATH = re.compile(r"(?:^|/)report/data/(?:readings/(?P<reading>[a-z][a-z0-9-]*)/)?(?P<scenario>[a-z][a-z-]*)/legs\.csv$")
 
@@ -218,10 +237,13 @@ def _with_timing(path: Path, frame: pd.DataFrame) -> pd.DataFrame:
     return pd.concat([frame, timing.drop(columns=keys)], axis=1)
 
 
-def read_claims(path: str | Path, claim_ids: Iterable[str] | None = None) -> pd.DataFrame:
+def read_claims(path: str | Path, claim_ids: Iterable[str] | None = None, timing: bool = False) -> pd.DataFrame:
     """``claims.csv``, checked: columns and types, each claim once at level ``claim`` and, with
-    ``claim_ids`` (those of :data:`arhc.report.claims.CLAIMS`), exactly these claims."""
+    ``claim_ids`` (those of :data:`arhc.report.claims.CLAIMS`), exactly these claims.  With
+    ``timing``, the timing tests of ``claims-timing.csv`` beside it too (:func:`with_timing_rows`)."""
     frame = read_checked(path, CLAIMS_COLUMNS)
+    if timing:
+        frame = with_timing_rows(path, frame, CLAIMS_COLUMNS)
     summary = frame.loc[frame["level"] == "claim", "claim"].astype(str)
     expected = list(claim_ids) if claim_ids is not None else list(dict.fromkeys(summary))
     if sorted(summary) != sorted(expected):
@@ -232,9 +254,12 @@ def read_claims(path: str | Path, claim_ids: Iterable[str] | None = None) -> pd.
     return frame
 
 
-def read_cells(path: str | Path) -> pd.DataFrame:
-    """``compare/cells.csv``, checked: columns, types, each cell once."""
+def read_cells(path: str | Path, timing: bool = False) -> pd.DataFrame:
+    """``compare/cells.csv``, checked: columns, types, each cell once; with ``timing``, the
+    CPU-second cells of ``cells-timing.csv`` beside it too (:func:`with_timing_rows`)."""
     frame = read_checked(path, CELLS_COLUMNS)
+    if timing:
+        frame = with_timing_rows(path, frame, CELLS_COLUMNS)
     twice = frame["cell"][frame["cell"].duplicated()]
     if len(twice):
         raise damaged(path, f"cell {twice.iloc[0]!r} twice")
@@ -250,9 +275,11 @@ def read_reruns(path: str | Path) -> pd.DataFrame:
     return frame
 
 
-def read_table(path: str | Path) -> pd.DataFrame:
-    """A table's cells (``report/tables/tableN.csv``), checked: columns and types."""
-    return read_checked(path, TABLE_COLUMNS)
+def read_table(path: str | Path, timing: bool = False) -> pd.DataFrame:
+    """A table's cells (``report/tables/tableN.csv``), checked: columns and types; with ``timing``,
+    the CPU-second cells of ``tableN-timing.csv`` beside it too (:func:`with_timing_rows`)."""
+    frame = read_checked(path, TABLE_COLUMNS)
+    return with_timing_rows(path, frame, TABLE_COLUMNS) if timing else frame
 
 
 def read_reading_cells(path: str | Path) -> pd.DataFrame:
@@ -271,10 +298,11 @@ _READERS = (
 )
 
 
-def read_csv(path: str | Path) -> pd.DataFrame:
-    """Any CSV of the pipeline, checked by its kind (the path's name) or, if unknown, its structure."""
+def read_csv(path: str | Path, timing: bool = False) -> pd.DataFrame:
+    """Any CSV of the pipeline, checked by its kind (the path's name) or, if unknown, its structure;
+    ``timing`` adds the timing rows beside claims, cells and tables (:func:`with_timing_rows`)."""
     name = Path(path).as_posix()
     for pattern, reader in _READERS:
         if pattern.search(name):
-            return reader(path)
+            return reader(path, timing=True) if timing and reader in (read_claims, read_cells, read_table) else reader(path)
     return read_checked(path, {})

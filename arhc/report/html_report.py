@@ -18,6 +18,7 @@ import pandas as pd
 
 from arhc.report import answer
 from arhc.report.statistics import format_interval, format_number
+from arhc.report.aggregate import is_timing_cell
 from arhc.report.checked_files import read_claims, read_csv
 from arhc.report.claims import CLAIM_IDS, FAILS, HOLDS, IDENTITY, INCONCLUSIVE, NOT_EVALUATED, RESULT
 from arhc.report.manifest import TABLES
@@ -85,13 +86,14 @@ def deviations_section(cells: pd.DataFrame, reruns: pd.DataFrame) -> str:
     """The counts (the same sentence as ``index.md`` and the check), the failing cells and the cells
     that do not reproduce the paper, grouped by their reason (numbered as in ``index.md``)."""
     failed = cells[cells["passed"].map(lambda p: str(p) == "False")]
-    deviating = cells[cells["kind"] == "deviates"]
     numbers = reason_numbers(cells)
+    deviating = cells[(cells["kind"] == "deviates") & ~cells["cell"].map(is_timing_cell)]  # CPU seconds: timing files only
     out = [
         heading("Deviations from the paper", "-"),
         f"{text(counts_sentence(cells, reruns))}  Each cell is compared by the principle ``config/tolerances.yaml`` "
         "states for its column; ``snakemake check`` fails on a failing cell.  Every cell: ``cells.csv`` in the "
-        "Comparison category.\n",
+        "Comparison category; the cells of CPU seconds (Table 2's ``comp_*``) are counted here and listed only in the "
+        "timing file ``report/data/compare/cells-timing.csv`` (they move with the machine).\n",
     ]
     if len(failed):
         out.append("Failing cells: " + ", ".join(rst_literal(cell) for cell in failed["cell"]) + ".\n")
@@ -108,7 +110,8 @@ def tables_section(tables: Sequence[str | Path]) -> str:
     out = [
         heading("Tables beside the paper", "-"),
         "Ours is the mean over seeds with its 95 % bootstrap CI and the median; the paper's value as printed.  "
-        "Compute is compared as the ratio to Short (``comp_*_ratio``), never in seconds.\n",
+        "Compute is compared as the ratio to Short, never in seconds; the cells of CPU seconds (``comp_*``) are in "
+        "the timing file ``report/tables/table2-timing.md``.\n",
     ]
     for path in map(Path, tables):
         frame = read_csv(path)
@@ -235,7 +238,7 @@ def write_workflow_rst(
     catalogue's, each once), the comparison and the readings' verdicts, each checked when read."""
     write_text(
         out,
-        workflow_rst(claims=read_claims(claims, CLAIM_IDS if claim_ids is None else claim_ids), cells=read_csv(cells),
+        workflow_rst(claims=read_claims(claims, CLAIM_IDS if claim_ids is None else claim_ids), cells=read_csv(cells, timing=True),
                      reruns=read_csv(reruns), config=config, readings=read_csv(readings) if readings is not None else None),
     )
 
@@ -245,4 +248,4 @@ def write_pages(
 ) -> None:
     """Write the Claims and Deviations pages of the HTML report (atomically), each input checked when read."""
     write_text(claims_out, claims_page(read_claims(claims, CLAIM_IDS)))
-    write_text(deviations_out, deviations_page(read_csv(cells), read_csv(reruns)))
+    write_text(deviations_out, deviations_page(read_csv(cells, timing=True), read_csv(reruns)))

@@ -25,6 +25,7 @@ import pandas as pd
 
 from arhc.report import paper_readings as readings_module
 from arhc.report.statistics import format_interval, format_number
+from arhc.report.aggregate import is_timing_cell
 from arhc.report.checked_files import read_claims, read_csv
 from arhc.report.markup import markdown_text
 from arhc.atomic import write_text
@@ -217,7 +218,8 @@ def claims_section(claims: pd.DataFrame) -> str:
     ) + "\n")
     out.append("\n<details><summary>What each claim measures</summary>\n")
     out.append("\n" + "\n".join(wrap(f"- **{markdown_text(c)}**: {markdown_text(s)}", "  ") for c, s in zip(summary["claim"], summary["statement"])) + "\n\n</details>\n")
-    out.append("\n<details><summary>Every test (of an identity: a check of the code)</summary>\n")
+    out.append("\n<details><summary>Every test (of an identity: a check of the code; the timing tests, in CPU seconds, "
+               "are in the timing file `data/claims-timing.csv`)</summary>\n")
     tests = claims[claims["level"] == "test"]
     tests = tests.assign(
         note=tests["note"].astype(object).where(tests["note"].notna(), ""),
@@ -230,16 +232,22 @@ def claims_section(claims: pd.DataFrame) -> str:
 def tolerance_section(cells: pd.DataFrame, reruns: pd.DataFrame) -> str:
     """Counts (:func:`arhc.report.tolerance.counts_sentence`), failing cells, deviations with their
     reasons beside them, every cell; reasons numbered once for every report (``reason_numbers``)."""
-    deviating = cells[cells["kind"] == "deviates"]
     failed = cells[cells["passed"].map(lambda p: str(p) == "False")]
     numbers = reason_numbers(cells)
+    counts = counts_sentence(cells, reruns)
+    timing = cells["cell"].map(is_timing_cell)
+    cells = cells[~timing]  # counted; their CPU seconds are in the timing files only
+    deviating = cells[cells["kind"] == "deviates"]
     out = ["## Comparison with the paper's tables\n"]
     out.append(
-        f"{counts_sentence(cells, reruns)}  Each cell is compared with config/paper_values.yaml by the principle "
+        f"{counts}  Each cell is compared with config/paper_values.yaml by the principle "
         "config/tolerances.yaml states for its column; a `deviates` cell fails its column's principle, a "
         "`not_compared` one cannot be compared (Matlab seconds); both stay inside a regression band around the "
         "committed full run (config/regression_bands.yaml), and every cost stays above the straight-line bound "
-        "of its leg.  `snakemake check` fails on a failing cell.\n"
+        "of its leg.  `snakemake check` fails on a failing cell.  "
+        f"The {int(timing.sum())} cells of CPU seconds (Table 2's `comp_*`) are counted here, and listed with their "
+        "numbers only in the timing files `data/compare/cells-timing.csv` and `tables/table2-timing.md` (they move "
+        "with the machine).\n"
     )
     if len(failed):
         out.append(_markdown_table(failed[["cell", "ours", "paper", "kind", "tol", "band_low", "band_high", "lower_bound"]]))
@@ -269,7 +277,8 @@ def format_interval_with(value: float, low: float, high: float) -> str:
 
 def tables_section(tables: Sequence[str | Path]) -> str:
     out = ["## Tables 1-6\n", "One line per cell: ours (the mean over seeds), its 95% bootstrap CI and the median, then the paper's value as printed. "
-           "Compute is compared as the ratio to Short (`comp_*_ratio`), never in seconds.\n"]
+           "Compute is compared as the ratio to Short, never in seconds; the cells of CPU seconds (`comp_*`) are in "
+           "the timing files `tables/<table>-timing.md` (and `.csv`) beside each table.\n"]
     for path in map(Path, tables):
         out.append(f"### {TABLES[path.stem].heading}\n\n{path.read_text()}\nCSV: `report/tables/{path.stem}.csv`\n")
     return "\n".join(out)
@@ -465,7 +474,8 @@ def write_index(
     ``claim_ids`` (those of ``arhc.report.claims``), each once.  Every file is checked when read."""
     out = Path(out)
     generated = dt.datetime.now(dt.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
-    claims_frame, cells_frame = read_claims(claims, CLAIM_IDS if claim_ids is None else claim_ids), read_csv(cells)
+    # the claims without their timing tests (claims-timing.csv); every cell, CPU seconds too, for the counts
+    claims_frame, cells_frame = read_claims(claims, CLAIM_IDS if claim_ids is None else claim_ids), read_csv(cells, timing=True)
     readings_frame = read_csv(readings) if readings is not None else None
     parts = [
         f"# Reproduction report: {markdown_text(config['run_label'])}\n",

@@ -216,7 +216,7 @@ def regression_bands(tables: Iterable[str | Path], paper: str | Path, tolerances
     ``value / f .. value * f`` with ``f = TIMING_BAND_FACTOR``.
     """
     tol = load_tolerances(tolerances, paper)
-    cells = pd.concat([read_frame(path) for path in tables], ignore_index=True)
+    cells = pd.concat([read_frame(path, timing=True) for path in tables], ignore_index=True)  # CPU seconds too
     bands = {}
     for cell in cells.to_dict("records"):
         name = cell_name(cell["table"], cell["row"], cell["column"])
@@ -232,7 +232,7 @@ def regression_bands(tables: Iterable[str | Path], paper: str | Path, tolerances
 
 def compare_tables(tables: Iterable[str | Path], paper: str | Path, tolerances: str | Path, bands: str | Path) -> pd.DataFrame:
     """:func:`compare_cells` over the cells of several table CSVs."""
-    frames = [read_frame(path) for path in tables]
+    frames = [read_frame(path, timing=True) for path in tables]  # with the CPU-second cells beside them
     cells = pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(columns=["table", "row", "column", "value", "paper"])
     return compare_cells(cells, load_tolerances(tolerances, paper), load_bands(bands))
 
@@ -259,7 +259,7 @@ def compare_reruns(pairs: Iterable[tuple[str | Path, str | Path]]) -> pd.DataFra
     """Each trace re-run against the batch result of the same seed: identical apart from timings?"""
     rows = []
     for rerun, batch in pairs:
-        found = differences(load_run(batch), load_run(rerun))
+        found = differences(load_run(batch, timing=False), load_run(rerun, timing=False))
         rows.append({"rerun": str(rerun), "batch": str(batch), "identical": not found, "difference": found[0] if found else ""})
     return pd.DataFrame(rows, columns=["rerun", "batch", "identical", "difference"])
 

@@ -5,6 +5,7 @@ rule compare:
     """Every table cell against the paper's value and its tolerance; re-runs against batch runs."""
     input:
         tables=expand("report/tables/{table}.csv", table=TABLES),
+        timing_tables=expand("report/tables/{table}-timing.csv", table=TABLES),
         paper=repo(config["paper_values"]),
         tolerances=repo(config["tolerances"]),
         bands=repo(config["regression_bands"]),
@@ -18,6 +19,8 @@ rule compare:
             category="Comparison",
             labels={"file": "every table cell against the paper"},
         ),
+        # the CPU-second cells: timing only (their tolerance kinds as in cells.csv)
+        cells_timing="report/data/compare/cells-timing.csv",
         reruns="report/data/compare/reruns.csv",
     log:
         "logs/compare.log",
@@ -49,6 +52,8 @@ rule claims:
             category="Claims",
             labels={"file": "every claim and test"},
         ),
+        # the timing tests (role timing, CPU seconds): timing only, they never decide a verdict
+        timing="report/data/claims-timing.csv",
     log:
         "logs/claims.log",
     benchmark:
@@ -69,6 +74,7 @@ rule check:
     """Target: fail, naming each cell, if a table cell is outside its tolerance or a re-run differs."""
     input:
         cells="report/data/compare/cells.csv",
+        cells_timing="report/data/compare/cells-timing.csv",
         reruns="report/data/compare/reruns.csv",
         code=code("check.py"),
     output:

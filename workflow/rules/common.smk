@@ -322,14 +322,16 @@ ALL_PRODUCTS = [
         for scenario in SCENARIOS
         for name in ("legs.csv", "timing.csv", "params.json")
     ],
-    *[f"report/tables/{table}.{ext}" for table in TABLES for ext in ("csv", "md")],
+    *[f"report/tables/{table}{timing}.{ext}" for table in TABLES for timing in ("", "-timing") for ext in ("csv", "md")],
     *[f"report/tables/summary-{scenario}.{ext}" for scenario in SCENARIOS for ext in ("csv", "md")],
     *[f"report/tables/summary-{scenario}-timing.{ext}" for scenario in SCENARIOS for ext in ("csv", "md")],
     *[f"report/figures/{figure}.png" for figure in FIGURES],
     FIG04_DATA,
     FIG04_CAP_TIMES,
     "report/data/claims.csv",
+    "report/data/claims-timing.csv",
     "report/data/compare/cells.csv",
+    "report/data/compare/cells-timing.csv",
     "report/data/compare/reruns.csv",
     "report/workflow.rst",
     "report/html/claims.html",

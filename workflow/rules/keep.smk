@@ -1,6 +1,6 @@
 # Copies of the simulation products the report is drawn from, kept in report/data/ and committed
 # with a full run: the per-scenario aggregates, the traced runs (figures, trace claims) and the
-# batch results of the same seeds (re-run check).  A copy is a shell rule with no code input, so
+# batch results of the same seeds (re-run check), these without timing keys.  A copy is a shell rule with no code input, so
 # on a fresh clone (no results/, no .snakemake metadata, checkout mtimes) its output is up to date
 # and nothing upstream of it is planned: naming a figure, a table, report/index.md or the HTML
 # report re-draws from the committed files and never re-simulates.  Re-simulating stays one flag
@@ -45,4 +45,6 @@ for scenario in config["traces"]:
         message:
             f"keep the traced runs of {scenario}"
         shell:
-            'set -- {output}; for source in {input}; do cp "$source" "$1"; shift; done 2> {log}'
+            # the run results without their CPU and wall seconds (arhc.run_result.without_timing):
+            # a second run of the same seeds leaves the committed copies as they are
+            "python -m arhc.run_result keep {input} {output} 2> {log}"

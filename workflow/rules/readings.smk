@@ -132,7 +132,11 @@ rule readings_report:
         verdicts=expand("results/readings/{reading}/verdicts.csv", reading=READINGS),
         cells=expand("results/readings/{reading}/cells.csv", reading=READINGS),
         claims="report/data/claims.csv",
+        claims_timing="report/data/claims-timing.csv",
         tables=expand("report/tables/{table}.csv", table=[t for t in readings_module.JUDGED_TABLES if t in TABLES]),
+        timing_tables=expand(
+            "report/tables/{table}-timing.csv", table=[t for t in readings_module.JUDGED_TABLES if t in TABLES]
+        ),
         tolerances=repo(config["tolerances"]),
         paper=repo(config["paper_values"]),
         code=code("readings_report.py"),

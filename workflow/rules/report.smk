@@ -4,7 +4,7 @@
 
 rule report_index:
     """report/index.md: every table and figure, assumptions, claims, versions, machine; and report/timing.md
-    beside it (the run's date and job times, timing only; not a declared output until a full run commits it)."""
+    beside it (the run's date and job times, timing only)."""
     input:
         tables=expand("report/tables/{table}.md", table=TABLES),
         summaries=expand("report/tables/summary-{scenario}.md", scenario=SCENARIOS),
@@ -12,12 +12,15 @@ rule report_index:
         params=expand("report/data/{scenario}/params.json", scenario=SCENARIOS),
         claims="report/data/claims.csv",
         cells="report/data/compare/cells.csv",
+        cells_timing="report/data/compare/cells-timing.csv",
         reruns="report/data/compare/reruns.csv",
         readings="report/data/readings/verdicts.csv",
         reading_cells="report/data/readings/cells.csv",
         code=code("report.py"),
     output:
-        "report/index.md",
+        index="report/index.md",
+        # the run's date, its wall time and job times: timing only (markdown_report.timing_section)
+        timing="report/timing.md",
     log:
         "logs/report.log",
     conda:
@@ -36,6 +39,7 @@ rule report_description:
     input:
         claims="report/data/claims.csv",
         cells="report/data/compare/cells.csv",
+        cells_timing="report/data/compare/cells-timing.csv",
         reruns="report/data/compare/reruns.csv",
         readings="report/data/readings/verdicts.csv",
         code=code("report_rst.py"),
@@ -58,6 +62,7 @@ rule report_pages:
     input:
         claims="report/data/claims.csv",
         cells="report/data/compare/cells.csv",
+        cells_timing="report/data/compare/cells-timing.csv",
         reruns="report/data/compare/reruns.csv",
         code=code("report_pages.py"),
     output:

@@ -16,6 +16,9 @@ rule table:
             labels=lambda wildcards: {"table": f"Table {wildcards.table.removeprefix('table')} (CSV)"},
         ),
         md="report/tables/{table}.md",
+        # the CPU-second cells (Table 2's comp_*): timing only (aggregate.write_table)
+        timing_csv="report/tables/{table}-timing.csv",
+        timing_md="report/tables/{table}-timing.md",
     log:
         "logs/tables/{table}.log",
     benchmark:

@@ -9,7 +9,8 @@ import sys
 from arhc.atomic import write_text
 from arhc.report import aggregate, tolerance
 
-cells, reruns = aggregate.read_frame(snakemake.input.cells), aggregate.read_frame(snakemake.input.reruns)
+# every cell: those of cells.csv and the CPU-second ones of cells-timing.csv beside it
+cells, reruns = aggregate.read_frame(snakemake.input.cells, timing=True), aggregate.read_frame(snakemake.input.reruns)
 message = tolerance.check_message(cells, reruns)
 with open(snakemake.log[0], "w") as log:
     print(message, file=log)

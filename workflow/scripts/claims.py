@@ -16,4 +16,4 @@ evidence = claims.Evidence.load(
     traces=zip(snakemake.input.traces, snakemake.input.trace_results, strict=True),
 )
 verdicts = claims.evaluate(evidence, aggregate.Bootstrap(**snakemake.params.bootstrap), **snakemake.params.thresholds)
-aggregate.write_frame(verdicts, snakemake.output[0])
+aggregate.write_split(verdicts, verdicts["role"] == claims.TIMING, snakemake.output[0], snakemake.output.timing)

@@ -15,9 +15,10 @@ section = snakemake.params.section
 all_readings = paper_readings.readings_of(section)
 verdicts = pd.concat([aggregate.read_frame(p) for p in inp.verdicts], ignore_index=True)
 tolerances = tolerance.load_tolerances(inp.tolerances, inp.paper)
-full = paper_readings.judge_cells(pd.concat([aggregate.read_frame(p) for p in inp.tables], ignore_index=True), tolerances)
+# the tables and claims with their timing rows beside them (CPU-second cells, timing tests): as before the split
+full = paper_readings.judge_cells(pd.concat([aggregate.read_frame(p, timing=True) for p in inp.tables], ignore_index=True), tolerances)
 cells = pd.concat([full.assign(reading="full", paired_with=""), *[aggregate.read_frame(p) for p in inp.cells]], ignore_index=True)
-full_claims = aggregate.read_frame(inp.claims)
+full_claims = aggregate.read_frame(inp.claims, timing=True)
 aggregate.write_frame(verdicts, snakemake.output.verdicts)
 aggregate.write_frame(cells, snakemake.output.cells)
 write_text(snakemake.output.md, wrap_prose(paper_readings.markdown(section, all_readings, verdicts, cells, full_claims)))

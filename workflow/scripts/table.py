@@ -15,4 +15,6 @@ cells = aggregate.build_table(
     paper=snakemake.input.paper,
     bootstrap=aggregate.Bootstrap(**snakemake.params.bootstrap),
 )
-aggregate.write_table(cells, snakemake.output.csv, snakemake.output.md)
+aggregate.write_table(
+    cells, snakemake.output.csv, snakemake.output.md, snakemake.output.timing_csv, snakemake.output.timing_md
+)
