@@ -5,17 +5,22 @@ the CPU and wall seconds (:func:`arhc.run_result.is_timing`), so after a second 
 ``git diff --stat report/`` may list only files whose contents are timing (their names say
 ``timing``).  This script shows it without re-simulating, on the committed report of a clone:
 
-1. every timing value the report is drawn from is multiplied by a random factor in
-   [0.7, 1.3]: the timing columns of every ``report/data/**/timing.csv`` and the timing keys of
-   the committed run JSONs (``report/data/{runs,traces}/**.json``, if they hold any);
-2. every rule that reads results (tables, figures, compare, claims, readings, report pages,
-   not the simulations) is re-run with ``--forcerun`` (Snakemake refuses to plan a simulation:
-   the script stops if one is planned);
-3. ``git diff --name-only report/`` lists the changed files: each must be a timing file
-   (``timing`` in its name).  Exit status 1 names the others (and a changed line of each).
+1. every rule that reads results and runs from the committed data is re-run (``--forcerun``;
+   ``--allowed-rules`` keeps everything upstream as it is: simulations, aggregates and the
+   readings, whose per-seed traces are not committed): tables and summaries, Figs 4-13,
+   compare, claims, ``index.md``, ``timing.md``, ``workflow.rst`` and the HTML pages;
+2. every timing value they read is multiplied by a random factor in [0.7, 1.3]: the timing
+   columns of every ``report/data/**/timing.csv`` and the timing keys of the committed run
+   JSONs (``report/data/{runs,traces}/**.json``, if they hold any), and step 1 is repeated;
+3. each file of ``report/`` that differs between the two builds must be a timing file
+   (``timing`` in its name), and so must each perturbed input.  Exit status 1 names the
+   others (and a changed line of each).
+
+Not checked: ``report/readings.md`` and ``report/data/readings/{verdicts,cells}.csv`` (rule
+readings_report needs the readings' per-seed results, which a clone does not have).
 
 The report is restored afterwards (``git checkout report/`` and removing new untracked files)
-unless ``--keep``.  Needs a clean ``report/`` (it refuses otherwise).  About 3-4 min on 2 cores.
+unless ``--keep``.  Needs a clean ``report/`` (it refuses otherwise).  About 2 min on 2 cores.
 
     python scripts/timing_only_diff.py [--seed 27] [--cores 2] [--keep]
 """
@@ -123,6 +128,23 @@ def restore() -> None:
         (ROOT / path).unlink()
 
 
+def snapshot(folder: Path) -> dict[str, bytes]:
+    """Every file under ``folder`` (relative to the repository) and its bytes."""
+    return {str(p.relative_to(ROOT)): p.read_bytes() for p in sorted(folder.rglob("*")) if p.is_file()}
+
+
+def rebuild(cores: int) -> None:
+    """Re-run every downstream rule (refusing if a simulation would be planned)."""
+    rules = planned_rules(cores)
+    simulating = sorted({r for r in rules if r in SIMULATING or r.startswith(SIMULATING[3:5])})
+    if simulating:
+        sys.exit(f"refusing: the dry run plans {simulating} (would re-simulate or re-aggregate)")
+    run = snakemake(cores=cores)
+    if run.returncode != 0:
+        sys.exit(f"snakemake failed:\n{run.stdout[-4000:]}\n{run.stderr[-4000:]}")
+    print(f"re-ran {len(rules)} jobs of {', '.join(sorted(set(rules)))}")
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seed", type=int, default=27, help="seed of the random factors (default 27)")
@@ -132,28 +154,26 @@ def main() -> int:
     if git("status", "--porcelain", "--", "report/").strip():
         sys.exit("report/ has uncommitted changes: commit or restore them first (this script restores report/)")
     try:
+        rebuild(options.cores)  # run 1: this commit's report from the committed data
+        first = snapshot(ROOT / "report")
         perturbed = perturb(np.random.default_rng(options.seed))
         print(f"perturbed the timing of {len(perturbed)} files (factors in [0.7, 1.3], seed {options.seed})")
-        rules = planned_rules(options.cores)
-        simulating = sorted({r for r in rules if r in SIMULATING or r.startswith(SIMULATING[3:5])})
-        if simulating:
-            print(f"refusing: the dry run plans {simulating} (would re-simulate or re-aggregate)", file=sys.stderr)
-            return 2
-        print(f"re-running {len(rules)} rules' jobs: {', '.join(sorted(set(rules)))}")
-        run = snakemake(cores=options.cores)
-        if run.returncode != 0:
-            print(run.stdout[-4000:], run.stderr[-4000:], sep="\n", file=sys.stderr)
-            return 2
-        changed = [p for p in git("diff", "--name-only", "--", "report/").split() if p not in perturbed]
-        changed += git("ls-files", "--others", "--exclude-standard", "report/").split()
-        print(git("diff", "--stat", "--", "report/"))
-        # a committed copy that held timing (a run JSON) changes between two runs too
+        rebuild(options.cores)  # run 2: the same, on another machine's timing
+        second = snapshot(ROOT / "report")
+        changed = sorted(p for p in first.keys() | second.keys() if first.get(p) != second.get(p) and p not in perturbed)
+        # a committed copy that holds timing (a run JSON, say) would change between two runs too
         mixed = [p for p in changed + perturbed if not is_timing_file(p)]
-        for path in mixed:
-            lines = [line for line in git("diff", "-U0", "--", path).splitlines() if line[:1] in "+-"][2:6]
-            print(f"NOT TIMING: {path}", *[f"    {line[:160]}" for line in lines[:4 if path in changed else 0]], sep="\n")
-        print(f"{len(changed)} files changed besides the {len(perturbed)} perturbed inputs; {len(mixed)} changed files "
-              "are not timing files")
+        print(f"changed by the perturbation: {len(perturbed)} perturbed inputs, then {len(changed)} files rebuilt:")
+        for path in changed:
+            print(f"  {'NOT TIMING ' if path in mixed else ''}{path}")
+            if path in mixed and path in first and path in second:
+                old, new = first[path].decode(errors="replace").splitlines(), second[path].decode(errors="replace").splitlines()
+                lines = [f"    -{a[:150]}\n    +{b[:150]}" for a, b in zip(old, new) if a != b][:3]
+                print(*lines, sep="\n")
+        for path in perturbed:
+            if path in mixed:
+                print(f"  NOT TIMING (a committed input holding timing) {path}")
+        print(f"{len(mixed)} files that are not timing files changed" + (": FAIL" if mixed else ": only timing files changed"))
         return 1 if mixed else 0
     finally:
         if not options.keep:

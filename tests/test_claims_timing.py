@@ -27,7 +27,7 @@ import pandas as pd
 import pytest
 import yaml
 
-from arhc.report import claims
+from arhc.report import aggregate, claims
 from arhc.sim import bearings_only as bot
 from arhc.report.aggregate import Bootstrap
 from arhc.run_result import is_timing
@@ -100,3 +100,16 @@ def test_claim_verdicts_do_not_move_with_cpu_time(seed) -> None:
     tests = committed["level"] == "test"
     moved = committed.loc[tests, "estimate"].to_numpy() != slowed.loc[tests, "estimate"].to_numpy()
     assert moved.any() and committed.loc[tests].loc[moved, "test"].str.contains("comp_s").all()
+
+
+@pytest.mark.data
+@pytest.mark.slow
+def test_the_claims_file_of_perturbed_timing_is_byte_identical(tmp_path) -> None:
+    """claims.csv as the pipeline writes it (rule claims): the timing tests go to claims-timing.csv,
+    and only that file moves with the CPU seconds."""
+    evidence, boot, thresholds, committed = as_committed()
+    slowed = claims.evaluate(replace(evidence, legs=perturbed_timing(evidence.legs, 0)), boot, **thresholds)
+    for name, frame in (("a", committed), ("b", slowed)):
+        aggregate.write_split(frame, frame["role"] == claims.TIMING, tmp_path / f"{name}.csv")
+    assert (tmp_path / "a.csv").read_bytes() == (tmp_path / "b.csv").read_bytes()
+    assert (tmp_path / "a-timing.csv").read_bytes() != (tmp_path / "b-timing.csv").read_bytes()

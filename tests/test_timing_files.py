@@ -11,7 +11,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from arhc.report import aggregate
+from arhc.report import aggregate, tolerance
 from arhc.report.checked_files import DamagedFile
 from arhc.run_result import is_timing, is_timing_column
 
@@ -107,3 +107,105 @@ def test_committed_legs_hold_no_timing_and_their_timing_files_match():
     for path in paths:
         assert not aggregate.timing_columns(pd.read_csv(path)), path
         assert "comp_s" in aggregate.read_frame(path).columns, path
+
+
+# -- tables, compared cells, claims, the reports and the kept run copies (issue 27) ---------------
+ROOT = DATA.parent.parent
+COMMITTED = pytest.mark.skipif(not (DATA / "nav-fixed" / "timing.csv").exists(), reason="no committed report/data")
+
+
+def _table2_files(folder: Path, legs: pd.DataFrame) -> dict[str, bytes]:
+    """Table 2 and its compared cells from ``legs`` (nav-fixed), written as the pipeline writes them."""
+    folder.mkdir()
+    aggregate.write_legs(legs, folder / "legs.csv")
+    cells = aggregate.build_table(
+        "table2", {"nav-fixed": folder / "legs.csv"}, {"nav-fixed": DATA / "nav-fixed" / "params.json"},
+        ROOT / "config" / "paper_values.yaml", aggregate.Bootstrap(resamples=200, seed=0),
+    )
+    names = ["table2.csv", "table2.md", "table2-timing.csv", "table2-timing.md"]
+    aggregate.write_table(cells, *(folder / name for name in names))
+    compared = tolerance.compare_tables([folder / "table2.csv"], ROOT / "config" / "paper_values.yaml",
+                                        ROOT / "config" / "tolerances.yaml", ROOT / "config" / "regression_bands.yaml")
+    aggregate.write_split(compared, compared["cell"].map(aggregate.is_timing_cell), folder / "cells.csv")
+    return {name: (folder / name).read_bytes() for name in [*names, "cells.csv", "cells-timing.csv"]}
+
+
+@COMMITTED
+@pytest.mark.parametrize("seed", range(2))
+def test_table2_and_its_cells_of_perturbed_timing_differ_only_in_their_timing_files(tmp_path, seed):
+    legs = aggregate.read_frame(DATA / "nav-fixed" / "legs.csv")
+    first, second = _table2_files(tmp_path / "a", legs), _table2_files(tmp_path / "b", _perturbed(legs, seed))
+    differ = sorted(name for name in first if first[name] != second[name])
+    assert differ == ["cells-timing.csv", "table2-timing.csv", "table2-timing.md"]
+    main, timing = pd.read_csv(tmp_path / "a" / "table2.csv"), pd.read_csv(tmp_path / "a" / "table2-timing.csv")
+    assert set(timing["column"]) == {"comp_there", "comp_back", "comp_there_ratio", "comp_back_ratio"}
+    assert not main["column"].map(aggregate.is_timing_cell).any() and "stage_evals_there_ratio" in set(main["column"])
+    # the checked reader gives every cell back, CPU seconds with the tolerance kinds they had
+    cells = aggregate.read_frame(tmp_path / "a" / "cells.csv", timing=True)
+    assert len(cells) == len(main) + len(timing)
+    assert set(cells.loc[cells["cell"].map(aggregate.is_timing_cell), "kind"]) <= {"not_compared", "deviates", "factor"}
+
+
+def test_timing_cells_are_the_cpu_second_columns_only():
+    assert aggregate.TIMING_CELL_COLUMNS == {"comp_there", "comp_back", "comp_there_ratio", "comp_back_ratio"}
+    assert aggregate.is_timing_cell("table2.Long.comp_back_ratio") and aggregate.is_timing_cell("comp_there")
+    assert not any(map(aggregate.is_timing_cell, ["table2.Long.stage_evals_back_ratio", "table2.Short.cost_there",
+                                                  "table2.Long.evals_there_ratio", "table6.Case1.cap_m"]))
+
+
+@COMMITTED
+def test_the_reports_count_every_cell_but_list_cpu_seconds_only_in_timing_files():
+    from arhc.report import html_report, markdown_report
+
+    cells = aggregate.read_frame(DATA / "compare" / "cells.csv", timing=True)
+    reruns = aggregate.read_frame(DATA / "compare" / "reruns.csv")
+    timing = cells[cells["cell"].map(aggregate.is_timing_cell)]
+    assert len(timing) and len(cells) == len(pd.read_csv(DATA / "compare" / "cells.csv")) + len(timing)
+    sentence = tolerance.counts_sentence(cells, reruns)
+    for section in (markdown_report.tolerance_section(cells, reruns), html_report.deviations_section(cells, reruns)):
+        assert sentence.split(":")[0] in section.replace("\n", " ")  # "<all> table cells with a paper value"
+        plain = section.replace("\\", "")
+        assert not [cell for cell in timing["cell"] if cell in plain]
+    assert tolerance.check_message(cells, reruns).split(".  ", 1)[1].startswith(sentence.split(":")[0])
+
+
+@COMMITTED
+def test_committed_claims_hold_no_timing_test_and_the_timing_file_only_those():
+    main, timing = pd.read_csv(DATA / "claims.csv"), pd.read_csv(DATA / "claims-timing.csv")
+    assert (main["role"] != "timing").all() and len(timing) and (timing["role"] == "timing").all()
+    both = aggregate.read_frame(DATA / "claims.csv", timing=True)
+    assert len(both) == len(main) + len(timing) and (both["level"] == "claim").sum() == (main["level"] == "claim").sum()
+
+
+def _timing_keys(value, where=""):
+    if isinstance(value, dict):
+        return [f"{where}.{k}" for k in value if is_timing(k)] + [
+            key for k, v in value.items() for key in _timing_keys(v, f"{where}.{k}")]
+    if isinstance(value, list):
+        return [key for i, v in enumerate(value) for key in _timing_keys(v, f"{where}[{i}]")]
+    return []
+
+
+@COMMITTED
+def test_committed_run_copies_hold_no_timing_and_still_load(tmp_path):
+    import json
+
+    from arhc.run_result import keep_without_timing, load_run, load_traced_run
+
+    paths = sorted([*(DATA / "runs").rglob("*.json"), *(DATA / "traces").rglob("*.json")])
+    assert paths
+    assert {str(p): _timing_keys(json.loads(p.read_text())) for p in paths if _timing_keys(json.loads(p.read_text()))} == {}
+    trace = paths[-1].with_suffix(".npz")
+    load_traced_run(trace, paths[-1])  # the figures' and claims' loader accepts the copies
+    # a result as the simulation writes it, with timing: copied, it is the committed copy byte for byte
+    result = json.loads(paths[0].read_text())
+    with_timing = {**result, "comp_s": 1.5, "wall_s": 2.5, "legs": [{**leg, "comp_s": 0.7} for leg in result["legs"]]}
+    source = tmp_path / paths[0].relative_to(DATA)
+    source.parent.mkdir(parents=True)
+    source.write_text(json.dumps(with_timing))
+    with pytest.raises(Exception, match="comp_s"):
+        load_run(paths[0])  # a per-seed result must have its timing (the aggregates read it)
+    copy = tmp_path / "copy" / paths[0].name
+    copy.parent.mkdir()
+    keep_without_timing([source], [copy])
+    assert copy.read_bytes() == paths[0].read_bytes()

@@ -305,4 +305,5 @@ def read_csv(path: str | Path, timing: bool = False) -> pd.DataFrame:
     for pattern, reader in _READERS:
         if pattern.search(name):
             return reader(path, timing=True) if timing and reader in (read_claims, read_cells, read_table) else reader(path)
-    return read_checked(path, {})
+    frame = read_checked(path, {})
+    return with_timing_rows(path, frame, {}) if timing else frame

@@ -322,7 +322,12 @@ ALL_PRODUCTS = [
         for scenario in SCENARIOS
         for name in ("legs.csv", "timing.csv", "params.json")
     ],
-    *[f"report/tables/{table}{timing}.{ext}" for table in TABLES for timing in ("", "-timing") for ext in ("csv", "md")],
+    *[
+        f"report/tables/{table}{timing}.{ext}"
+        for table in TABLES
+        for timing in ("", "-timing")
+        for ext in ("csv", "md")
+    ],
     *[f"report/tables/summary-{scenario}.{ext}" for scenario in SCENARIOS for ext in ("csv", "md")],
     *[f"report/tables/summary-{scenario}-timing.{ext}" for scenario in SCENARIOS for ext in ("csv", "md")],
     *[f"report/figures/{figure}.png" for figure in FIGURES],
