@@ -209,3 +209,41 @@ def test_committed_run_copies_hold_no_timing_and_still_load(tmp_path):
     copy.parent.mkdir()
     keep_without_timing([source], [copy])
     assert copy.read_bytes() == paths[0].read_bytes()
+
+
+def _config_as_the_snakefile_merges_it() -> dict:
+    """config.yaml with config/closest_reading.yaml merged in (the Snakefile's two `configfile:`)."""
+    import yaml
+
+    def merge(base: dict, extra: dict) -> dict:
+        for key, value in extra.items():
+            base[key] = merge(base[key], value) if isinstance(value, dict) and isinstance(base.get(key), dict) else value
+        return base
+
+    config = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+    closest = ROOT / "config" / "closest_reading.yaml"
+    return merge(config, yaml.safe_load(closest.read_text())) if closest.exists() else config
+
+
+@COMMITTED
+def test_committed_readings_keep_cpu_seconds_in_their_timing_files_only():
+    """report/readings.md and readings-timing.md are what rule readings_report writes from the
+    committed readings data (its per-reading inputs are their concatenation), and only the timing
+    files hold Table 2's CPU-second cells."""
+    from arhc.report import paper_readings
+    from arhc.report.markdown_report import wrap_prose
+
+    readings_data = DATA / "readings"
+    main, timing = pd.read_csv(readings_data / "cells.csv"), pd.read_csv(readings_data / "cells-timing.csv")
+    assert not main["cell"].map(aggregate.is_timing_cell).any() and timing["cell"].map(aggregate.is_timing_cell).all()
+    section = _config_as_the_snakefile_merges_it()["readings"]
+    readings = paper_readings.readings_of(section)
+    verdicts = aggregate.read_frame(readings_data / "verdicts.csv")
+    cells = aggregate.read_frame(readings_data / "cells.csv", timing=True)
+    claims_frame = aggregate.read_frame(DATA / "claims.csv", timing=True)
+    is_timing_row = cells["cell"].map(aggregate.is_timing_cell)
+    text = wrap_prose(paper_readings.markdown(section, readings, verdicts, cells[~is_timing_row], claims_frame))
+    assert text == (ROOT / "report" / "readings.md").read_text()
+    timing_text = wrap_prose(paper_readings.timing_markdown(cells[is_timing_row], readings))
+    assert timing_text == (ROOT / "report" / "readings-timing.md").read_text()
+    assert "| comp_there |" in timing_text and "| comp_there |" not in text and "comp_back_ratio" not in text

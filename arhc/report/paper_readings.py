@@ -19,7 +19,7 @@ configuration with the reason for their range, and every number comes from runs.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import replace
 from typing import Any
 
@@ -273,11 +273,33 @@ def markdown(
 
     out += agreement_markdown(cells, names)
     out += stage_ratio_markdown(cells, names)
+    out += compute_markdown(cells, names)
+    out += deviating_markdown(cells, names)
+    return "\n".join(out)
+
+
+def timing_markdown(cells: pd.DataFrame, names: Iterable[str]) -> str:
+    """``readings-timing.md``: the CPU-second cells of Table 2 (``arhc.report.aggregate.is_timing_cell``)
+    under every reading, Long / Short and deviating; timing only, they move with the machine."""
+    names = list(names)
+    cells = cells.assign(within=cells["within"].map(lambda v: v is True or str(v) == "True"))  # as read back from CSV
+    out = ["# Readings: the CPU-second cells (timing)", "",
+           "Table 2's cells in planner CPU seconds under every reading (report/readings.md has every other cell).  "
+           "They move with the machine and its load, so a second run of the same seeds changes this file only; "
+           "the work counts beside them in report/readings.md do not move.", ""]
+    out += compute_markdown(cells, names)
+    out += deviating_markdown(cells, names)
+    return "\n".join(out)
+
+
+def compute_markdown(cells: pd.DataFrame, names: Sequence[str]) -> list[str]:
+    """Table 2's compute ratios, Long / Short, by measure, under every reading (``section`` compute)."""
+    out: list[str] = []
     compute = cells[(cells["section"] == "compute") & cells["cell"].str.startswith("table2.Long.")]
     if not compute.empty:
         out += ["## Compute, Long / Short, by measure", "",
                 "Table 2's ratio of mean compute per leg, Long over Short, with its 95 % paired bootstrap CI: in planner "
-                "CPU seconds (`comp`), cost-function evaluations (`evals`) and stage-evaluations (`stage_evals`, "
+                "CPU seconds (`comp`: timing, in report/readings-timing.md only), cost-function evaluations (`evals`) and stage-evaluations (`stage_evals`, "
                 "evaluations x stages: the work of the paper's interpreted cost loop, the measure that corresponds to "
                 "its Matlab seconds, docs/readings.md#compute-counted).  `full` is the main grid (analytic gradients); "
                 "a reading's entry is *reading (default on the same seeds)*.", ""]
@@ -293,6 +315,12 @@ def markdown(
                 row.append(f"{_with_ci(mine)} ({_with_ci(paired)})" if mine is not None and paired is not None else "")
             out.append("| " + " | ".join(row) + " |")
         out.append("")
+    return out
+
+
+def deviating_markdown(cells: pd.DataFrame, names: Sequence[str]) -> list[str]:
+    """Each deviating cell of Tables 2, 4 and 6 under every reading, judged by its principle."""
+    out: list[str] = []
     cells = cells[cells["section"] == "deviating"]
     out += ["## Deviating cells of Tables 2, 4 and 6 under each reading", "",
             "Each cell our full run does not reproduce, judged by the principle it fails (config/tolerances.yaml), "
@@ -305,7 +333,7 @@ def markdown(
             "so a cell can pass on them without any reading).", ""]
     if cells.empty:
         out.append("No deviating cell in a table these readings affect.\n")
-        return "\n".join(out)
+        return out
     shown_readings = [n for n in names if n in set(cells["paired_with"])]
     for table, table_cells_ in cells.groupby(cells["cell"].str.split(".").str[0], sort=False):
         present = [n for n in shown_readings if n in set(table_cells_["paired_with"])]
@@ -328,7 +356,7 @@ def markdown(
                     within.append(name)
             out.append("| " + " | ".join(row + [", ".join(within) or "none"]) + " |")
         out.append("")
-    return "\n".join(out)
+    return out
 
 
 def agreement_scores(cells: pd.DataFrame, names: Iterable[str]) -> pd.DataFrame:

@@ -505,4 +505,7 @@ READING_PRODUCTS = [
         for path in reading_aggregates(reading, name)
     ],
     "report/readings.md",
+    # the CPU-second cells under every reading: timing only (paper_readings.timing_markdown)
+    "report/readings-timing.md",
+    "report/data/readings/cells-timing.csv",
 ]

@@ -144,6 +144,9 @@ rule readings_report:
         md="results/readings/report/readings.md",
         verdicts="results/readings/report/verdicts.csv",
         cells="results/readings/report/cells.csv",
+        # Table 2's CPU-second cells under every reading: timing only
+        timing_md="results/readings/report/readings-timing.md",
+        cells_timing="results/readings/report/cells-timing.csv",
     log:
         "logs/readings/report.log",
     conda:
@@ -180,10 +183,14 @@ rule keep_readings_report:
         md="results/readings/report/readings.md",
         verdicts="results/readings/report/verdicts.csv",
         cells="results/readings/report/cells.csv",
+        timing_md="results/readings/report/readings-timing.md",
+        cells_timing="results/readings/report/cells-timing.csv",
     output:
         md="report/readings.md",
         verdicts="report/data/readings/verdicts.csv",
         cells="report/data/readings/cells.csv",
+        timing_md="report/readings-timing.md",
+        cells_timing="report/data/readings/cells-timing.csv",
     log:
         "logs/keep/readings/report.log",
     localrule: True  # a one-line copy: on a cluster, not worth a queued job
@@ -192,7 +199,8 @@ rule keep_readings_report:
     message:
         "keep {output}"
     shell:
-        "(cp {input.md} {output.md} && cp {input.verdicts} {output.verdicts} && cp {input.cells} {output.cells}) 2> {log}"
+        "(cp {input.md} {output.md} && cp {input.verdicts} {output.verdicts} && cp {input.cells} {output.cells}"
+        " && cp {input.timing_md} {output.timing_md} && cp {input.cells_timing} {output.cells_timing}) 2> {log}"
 
 
 rule readings:

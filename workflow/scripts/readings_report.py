@@ -20,5 +20,8 @@ full = paper_readings.judge_cells(pd.concat([aggregate.read_frame(p, timing=True
 cells = pd.concat([full.assign(reading="full", paired_with=""), *[aggregate.read_frame(p) for p in inp.cells]], ignore_index=True)
 full_claims = aggregate.read_frame(inp.claims, timing=True)
 aggregate.write_frame(verdicts, snakemake.output.verdicts)
-aggregate.write_frame(cells, snakemake.output.cells)
-write_text(snakemake.output.md, wrap_prose(paper_readings.markdown(section, all_readings, verdicts, cells, full_claims)))
+# Table 2's CPU-second cells (they move with the machine) in files of their own
+timing = cells["cell"].map(aggregate.is_timing_cell)
+aggregate.write_split(cells, timing, snakemake.output.cells, snakemake.output.cells_timing)
+write_text(snakemake.output.md, wrap_prose(paper_readings.markdown(section, all_readings, verdicts, cells[~timing], full_claims)))
+write_text(snakemake.output.timing_md, wrap_prose(paper_readings.timing_markdown(cells[timing], all_readings)))
