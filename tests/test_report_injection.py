@@ -53,7 +53,7 @@ def injected_inputs(tmp_path: Path) -> dict:
     config["assumptions"] = [*config["assumptions"], PAYLOAD]
     quantity = next(iter(config["readings"]["quantities"].values()))
     quantity["default"], quantity["why"] = PAYLOAD, PAYLOAD
-    tables = sorted((ROOT / "report" / "tables").glob("table*.csv"))
+    tables = sorted(p for p in (ROOT / "report" / "tables").glob("table*.csv") if "timing" not in p.name)
     return {**paths, "reruns": DATA / "compare" / "reruns.csv", "tables": tables, "config": config}
 
 
@@ -87,8 +87,8 @@ def test_the_payloads_reach_index_md_as_text(tmp_path: Path) -> None:
     inputs = injected_inputs(tmp_path)
     out = tmp_path / "report" / "index.md"
     markdown_report.write_index(
-        out, tables=sorted((ROOT / "report" / "tables").glob("table*.md")),
-        summaries=sorted((ROOT / "report" / "tables").glob("summary-*.md")),
+        out, tables=sorted(p for p in (ROOT / "report" / "tables").glob("table*.md") if "timing" not in p.name),
+        summaries=sorted(p for p in (ROOT / "report" / "tables").glob("summary-*.md") if "timing" not in p.name),
         figures=[], params=sorted(DATA.glob("*/params.json")), claims=inputs["claims"], cells=inputs["cells"],
         reruns=inputs["reruns"], config=inputs["config"], benchmarks=[],
     )
