@@ -26,6 +26,9 @@ rule keep_aggregate:
         "cp {input} {output} 2> {log}"
 
 
+import shlex
+import sys
+
 # One copy job per scenario (not per file: a job costs Snakemake ~0.2 s of CPU), so naming a
 # figure after a re-simulation copies only its scenario's runs.
 for scenario in config["traces"]:
@@ -47,4 +50,5 @@ for scenario in config["traces"]:
         shell:
             # the run results without their CPU and wall seconds (arhc.run_result.without_timing):
             # a second run of the same seeds leaves the committed copies as they are
-            "python -m arhc.run_result keep {input} {output} 2> {log}"
+            # (this Python: the Snakefile imports arhc, so it has the package, activated or not)
+            shlex.quote(sys.executable) + " -m arhc.run_result keep {input} {output} 2> {log}"
