@@ -21,8 +21,8 @@ seeds:
 # consecutive seed numbers (0-99, or 0-9, 10-19, ...) and writes one file per seed, so the seeds
 # of its kind must be whole blocks.  A job costs ~1 s of Python start-up and ~0.2 s of Snakemake's
 # CPU (docs/design.md#seed-blocks-code-inputs-and-threads): the main grid runs each (scenario, setting) in one job of 100 seeds
-# (29 jobs of 4-90 s, 2 cores busy to the end); the readings, with 10 seeds, in blocks of 10,
-# every setting of a scenario in one job (29 jobs instead of 132: one start-up per block);
+# (24 jobs of 4-60 s, 2 cores busy to the end); the readings, with 10 seeds, in blocks of 10,
+# every setting of a scenario in one job (41 jobs, not one per setting: one start-up per block);
 # traces in blocks of 10 (a block re-runs its unlisted seeds too: 14 short runs here).
 batch_size:
   grid: 100
@@ -43,7 +43,14 @@ scenarios:
     settings: [Short, Long, Adapt0, Adapt1, Adapt2, Adapt3]
     params: {}
   exploration:      # Sec. V.B, Table 5, Figs. 9-10
-    settings: [Short, Long, Adapt0, Adapt1, Adapt2, Adapt3]
+    # Adapt1 only: the one setting the paper shows for exploration (Fig. 9, "Example exploration
+    # run for Adapt1"), averaged over 100 runs as Sec. V.B says.  The paper compares no horizons
+    # here; the other five settings (0.37 s of CPU per run, 185 s of the full run's ~1,550 s) ran
+    # until this commit and agreed with Adapt1 (mean landmark error 5.2-5.6 m lower at the end
+    # than at the start in every setting, 100 seeds each), and were cut for the 12-minute budget (issue 28, point 6;
+    # docs/performance.md#budget-of-a-full-run-with-the-readings-of-issue-28).  List them here to
+    # run them again.
+    settings: [Adapt1]
     # The paper does not say which safety cost exploration uses.  With prior errors of
     # sigma = 6.3 m the fixed 4 m radius around the estimates cannot keep clear of the true trees
     # (measured: 32-44 % of the 100-seed runs per setting hit a tree); the 3-sigma Mahalanobis
@@ -271,7 +278,7 @@ assumptions:
   - "Linearity gate of the bearing update: distance / largest relative-position sigma above 4 updates the whole state, 2-4 only the landmark (Schmidt consider update), below 2 the bearing is skipped, judged on the current covariance at every epoch (with 10, and wide landmarks map-only for life, no bearing corrected the vehicle under the wide readings and sigma = 0.1 rad: legs ended at the 120 s limit, docs/readings.md#slam-estimator).  A heading process noise of 0.002 rad/sqrt(s) is added (tuned for NEES consistency, tests/test_slam.py).  Bearings closer than 1 m are not used."
   - "IMU (arhc/sim/sensors.py): gyro noise 0.003 rad/s and accelerometer noise 0.02 m/s^2 per 20 Hz sample, bias random walks 1e-4 rad/s/sqrt(s) and 1e-3 m/s^2/sqrt(s), residual turn-on biases 0.001 rad/s and 0.005 m/s^2 (calibrated at take-off).  With uncalibrated MEMS biases (0.01 rad/s, 0.1 m/s^2) straight flight leaves them unobservable and the estimate drifted by tens of metres within one leg (seed 0: 75 m), so legs were not reached."
   - "The goal is a terminal set in the planner (Sec. II): navigation terms stop at the first planned stage inside the 4 m goal region.  Without it a vehicle with a 10 m turn radius that misses the region can orbit it (seen: every return leg of seeds 0-3 timed out at 120 s)."
-  - "Exploration: 90 s, 3-sigma Mahalanobis safety cost (the fixed 4 m radius let 32-44 % of runs hit a tree: the prior errors, sigma 6.3 m, exceed it), W_u0 = W_nav0 = 0 (Table 5); prior map offset by N(0, 40 I) m^2 with P0 = 40 I."
+  - "Exploration: Adapt1 only (the setting of Fig. 9; the paper compares no horizons there), 100 runs, 90 s, 3-sigma Mahalanobis safety cost (the fixed 4 m radius let 32-44 % of runs hit a tree: the prior errors, sigma 6.3 m, exceed it), W_u0 = W_nav0 = 0 (Table 5); prior map offset by N(0, 40 I) m^2 with P0 = 40 I."
   - "Intercept (target prior swept as readings): true target at (100, 50) m, its estimate offset by N(0, 40 I) m^2 with P0 = 40 I (the paper gives neither); W_u0 = 0 and no safety cost (Table 6 lists only W_info0 and W_nav0); the 4 m region around the target estimate is the planner's terminal set, as the navigation goal region (without it the squared-distance cost makes the 10 m-radius vehicle orbit the estimate: CAP 10.0 m median in Case4 even with a zero prior offset, 20 seeds), but the run always lasts 13 s; CAP = closest true distance in 13 s; trace(P_final) = trace of the relative covariance P_rel of the target."
   - "Standoff (aircraft speed and standoff radius swept as readings): aircraft speed 20 m/s (above the target's 15 m/s), turn rate 1 rad/s, camera range 100 m (r_sense of eq. 34, so T_plan lies between 2.7 s and 13.3 s), field of view 100 deg in the simulated measurements but ignored in planning, standoff radius 40 m as a constraint (checked every 0.25 s against 40.4 m, a margin that keeps the path between checkpoints outside 40 m; without it the minimum over 100 seeds was 39.82 m), both aircraft start heading east; u_eff uses P_rel = the target position covariance, and its rate enters by magnitude, u_eff = u_hat + |w3| |d/dt sqrt(trace P_rel)| (param uncertainty_rate): out of view the uncertainty grows (eq. 36 does not hold for a moving target) and Sec. V.D says the horizon then shrinks, which eq. 35 with w3 < 0 and the clamp contradicts; the target coming into an aircraft's view triggers a short-horizon re-plan (trigger (a) of Sec. IV)."
   - "Bearings-only example (Fig. 4): measurements at 2 Hz, prior P0 = 100^2 I m^2, 150 s."

@@ -160,7 +160,7 @@ def job_counts(output: str) -> dict[str, int]:
 
 @pytest.mark.slow
 def test_dag_of_the_full_configuration() -> None:
-    """100 seeds x 29 (scenario, setting) pairs in blocks of 100, traces in blocks of 10."""
+    """100 seeds x 24 (scenario, setting) pairs in blocks of 100, traces in blocks of 10."""
     run = snakemake("--dry-run", "--forceall")
     assert run.returncode == 0, run.stderr
     counts = job_counts(run.stdout)
@@ -168,7 +168,7 @@ def test_dag_of_the_full_configuration() -> None:
     pairs = sum(len(s["settings"]) for s in config["scenarios"].values())
     trace_batch = config["batch_size"]["traces"]
     trace_blocks = sum(len(t["settings"]) * len({seed // trace_batch for seed in t["seeds"]}) for t in config["traces"].values())
-    assert counts["simulate"] == pairs * config["seeds"]["count"] // config["batch_size"]["grid"] == 29
+    assert counts["simulate"] == pairs * config["seeds"]["count"] // config["batch_size"]["grid"] == 24
     assert counts["trace"] == trace_blocks == 12
     assert counts["table"] == 6 and counts["summary_table"] == len(config["scenarios"])
     assert counts["fig04"] == 1 and counts["cost_compute_figure"] == 3 and counts["trace_figure"] == 6

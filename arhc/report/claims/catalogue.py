@@ -234,7 +234,8 @@ CLAIMS: tuple[Claim, ...] = (
         Joint((
             (DECIDES, TraceMonotone("exploration", "info_cost", rises=True)),
             (DECIDES, TraceMonotone("exploration", "mean_error", rises=False)),
-            (DECIDES, PairedLess("exploration", FOREST_SETTINGS, ("explore", "final_mean_error_m"), ("explore", "initial_mean_error_m"))),
+            # Adapt1: the setting of Figs. 9-10 and the only one the main grid flies (config/config.yaml).
+            (DECIDES, PairedLess("exploration", ("Adapt1",), ("explore", "final_mean_error_m"), ("explore", "initial_mean_error_m"))),
         )),
     ),
     Claim(
