@@ -69,7 +69,7 @@ def test_write_index_has_every_section(tmp_path) -> None:
     for heading in ("# Reproduction report: test", "## Claims of the paper", "## Comparison with the paper's tables", "## Tables 1-6",
                     "## Figures 4-13", "## Runs per scenario", "## Assumptions", "## Run"):
         assert heading in text
-    assert "1 compared with it within their tolerance (relative 1)" in " ".join(text.split()) and "; 1 fail." in " ".join(text.split())
+    assert "1 compared with it within their tolerance (relative 1)" in " ".join(text.split()) and "; 1 fail;" in " ".join(text.split())
     assert "table2.Short.a" in text
     assert "| c1 | result | ✅ holds | Sec. V |" in text
     assert "- **c1**: the paper says “q”\n  *Evidence:* 1 test(s): 1 holds" in text

@@ -86,7 +86,9 @@ def test_failing_cells_are_named() -> None:
         BANDS,
     )
     failing = tolerance.failing_cells(compared)
-    assert [f.split(":")[0] for f in failing] == ["table2.Long.cost_there", "table2.Long.comp_there_ratio"]
+    # the CPU-second ratio is outside its factor too, but timing never fails the check
+    assert not compared.set_index("cell").loc["table2.Long.comp_there_ratio", "passed"]
+    assert [f.split(":")[0] for f in failing] == ["table2.Long.cost_there"]
     assert "paper 100" in failing[0] and "relative 0.05" in failing[0]
 
 
@@ -146,12 +148,14 @@ def test_check_message_gives_the_counts_by_kind_and_each_failing_cell() -> None:
     message = tolerance.check_message(compared, reruns)
     first, *failing = message.splitlines()
     assert first.startswith("check FAILED: 1 item(s) outside tolerance")
-    assert "5 table cells with a paper value: 3 compared with it within their tolerance (relative 2, factor 1)" in first
-    assert "0 do not reproduce it (deviates) and 2 are not comparable (not_compared)" in first and "1 fail." in first
+    # the three CPU-second cells are counted apart: shown as timing, never judged
+    assert "2 table cells with a paper value: 2 compared with it within their tolerance (relative 2)" in first
+    assert "0 do not reproduce it (deviates) and 0 are not comparable (not_compared)" in first and "1 fail;" in first
+    assert "3 more are CPU seconds, shown as timing and never judged" in first
     assert "1 of 1 traced re-runs reproduce" in first
     assert failing == ["  table2.Long.cost_there: ours 150, paper 100 (relative 0.05)"]
     passing = tolerance.check_message(compared[compared["passed"]], reruns)
-    assert passing.startswith("check passed.") and "0 fail." in passing and len(passing.splitlines()) == 1
+    assert passing.startswith("check passed.") and "0 fail;" in passing and len(passing.splitlines()) == 1
 
 
 COMMITTED_TABLES = [ROOT / "report" / "tables" / f"table{n}.csv" for n in range(1, 7)]

@@ -111,8 +111,9 @@ def answer_paragraph(claims: pd.DataFrame, cells: pd.DataFrame) -> str:
         f"data, and not counted).  Of {c['cells']} table cells with a paper value, {c['compared']} are compared with it "
         f"and {c['within']} of those lie within their tolerance; "
         f"{c['deviating']} do not reproduce it (each with its reason, in the comparison below) and {c['not_compared']} "
-        "cannot be compared (Matlab seconds).  Verdicts rest on simulated quantities and work counts (stage-evaluations "
-        "for compute); CPU seconds are shown as timing and never decide.  The headline claims:"
+        f"cannot be compared.  Verdicts rest on simulated quantities and work counts (stage-evaluations for compute); "
+        f"the {c['timing']} cells of CPU seconds (the paper's are Matlab seconds) are shown as timing and never judged.  "
+        "The headline claims:"
     )
 
 

@@ -35,7 +35,7 @@ from typing import Any
 import pandas as pd
 import yaml
 
-from arhc.report.aggregate import DERIVED_COLUMNS, read_frame
+from arhc.report.aggregate import DERIVED_COLUMNS, is_timing_cell, read_frame
 from arhc.atomic import write_text
 from arhc.run_result import differences, load_run
 
@@ -240,9 +240,11 @@ def compare_tables(tables: Iterable[str | Path], paper: str | Path, tolerances: 
 def failing_cells(compared: pd.DataFrame) -> list[str]:
     """The cells outside their tolerance, band or bound, each with the numbers that fail.
 
-    ``passed`` may come back from a CSV as text: only an explicit False fails.
+    ``passed`` may come back from a CSV as text: only an explicit False fails.  A timing cell
+    (CPU seconds, :func:`arhc.report.aggregate.is_timing_cell`) never fails: it moves with the
+    machine and its load, and the work counts beside it are judged instead.
     """
-    failing = compared[compared["passed"].map(lambda passed: str(passed) == "False")]
+    failing = compared[compared["passed"].map(lambda passed: str(passed) == "False") & ~_timing(compared)]
     return [_failure(r) for r in failing.itertuples()]
 
 
@@ -268,6 +270,11 @@ def failing_reruns(compared: pd.DataFrame) -> list[str]:
     return [f"re-run {r.rerun} differs from {r.batch}: {r.difference}" for r in compared.itertuples() if str(r.identical) != "True"]
 
 
+def _timing(cells: pd.DataFrame) -> pd.Series:
+    """Which rows of compared ``cells`` are timing cells."""
+    return cells["cell"].map(is_timing_cell).astype(bool)
+
+
 def _passed(value: Any) -> bool:
     """``passed`` as written by :func:`compare_cells`, or read back from a CSV as text: only False fails."""
     return str(value) != "False"
@@ -277,12 +284,17 @@ def cell_counts(cells: pd.DataFrame) -> dict[str, Any]:
     """The counts every report and the check state about the compared cells (one definition).
 
     ``cells``: every table cell with a paper value (:func:`compare_cells`).  Returns the number
-    of ``cells``, of those ``compared`` with the paper's value by a tolerance (the kinds not
-    in :data:`BANDED`) and of those ``within`` it, ``by_kind`` (kind -> count, in the order of :data:`KINDS`), the
-    ``deviating`` and ``not_compared`` ones (judged by their regression band) and the ``failed``.
+    of ``timing`` cells (CPU seconds: shown, never judged, so that no count moves with the
+    machine), and of the others: the ``cells``, those ``compared`` with the paper's value by a
+    tolerance (the kinds not in :data:`BANDED`) and those ``within`` it, ``by_kind`` (kind ->
+    count, in the order of :data:`KINDS`), the ``deviating`` and ``not_compared`` ones (judged by
+    their regression band) and the ``failed``.
     """
+    timing = _timing(cells)
+    cells = cells[~timing]
     kinds, compared = cells["kind"].value_counts(), ~cells["kind"].isin(BANDED)
     return {
+        "timing": int(timing.sum()),
         "cells": len(cells),
         "compared": int(compared.sum()),
         "within": int((compared & cells["passed"].map(_passed)).sum()),
@@ -301,7 +313,8 @@ def counts_sentence(cells: pd.DataFrame, reruns: pd.DataFrame) -> str:
     return (
         f"{c['cells']} table cells with a paper value: {c['compared']} compared with it within their tolerance "
         f"({compared_kinds or 'none'}), {c['deviating']} do not reproduce it (deviates) and {c['not_compared']} "
-        f"are not comparable (not_compared), both kept inside a regression band; {c['failed']} fail.  "
+        f"are not comparable (not_compared), both kept inside a regression band; {c['failed']} fail; "
+        f"{c['timing']} more are CPU seconds, shown as timing and never judged.  "
         f"{identical} of {len(reruns)} traced re-runs reproduce their batch run exactly (timing keys aside)."
     )
 
