@@ -135,8 +135,15 @@ def test_the_revision_is_dirty_for_changed_code_not_for_regenerated_report_files
     (tmp_path / "report/index.md").write_text("regenerated\n")
     (tmp_path / "untracked.txt").write_text("scratch\n")
     assert markdown_report.code_revision() == clean
+    # the regenerated report and the README committed after the run: still the code's revision
+    (tmp_path / "README.md").write_text("the run took 12 min\n")
+    git("add", "README.md", "report")
+    git("commit", "-qm", "report and README")
+    assert markdown_report.code_revision() == clean
     (tmp_path / "code.py").write_text("x = 2\n")
     assert markdown_report.code_revision() == f"{clean}-dirty"
+    git("commit", "-qam", "code")
+    assert markdown_report.code_revision() not in (clean, f"{clean}-dirty")
 
 
 def test_counts_and_reason_numbers_are_the_same_in_every_report() -> None:

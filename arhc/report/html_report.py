@@ -24,7 +24,7 @@ from arhc.report.claims import CLAIM_IDS, FAILS, HOLDS, IDENTITY, INCONCLUSIVE, 
 from arhc.report.manifest import TABLES
 from arhc.atomic import write_text
 from arhc.report.markup import rst_literal, rst_text
-from arhc.report.tolerance import counts_sentence, reason_numbers
+from arhc.report.tolerance import counts_sentence, failing_rows, reason_numbers
 
 VERDICT_TEXT = {HOLDS: "holds", FAILS: "does not hold", INCONCLUSIVE: "inconclusive", NOT_EVALUATED: "not evaluated", IDENTITY: "identity"}
 
@@ -85,14 +85,14 @@ def claims_section(claims: pd.DataFrame) -> str:
 def deviations_section(cells: pd.DataFrame, reruns: pd.DataFrame) -> str:
     """The counts (the same sentence as ``index.md`` and the check), the failing cells and the cells
     that do not reproduce the paper, grouped by their reason (numbered as in ``index.md``)."""
-    failed = cells[cells["passed"].map(lambda p: str(p) == "False")]
+    failed = failing_rows(cells)
     numbers = reason_numbers(cells)
     deviating = cells[(cells["kind"] == "deviates") & ~cells["cell"].map(is_timing_cell)]  # CPU seconds: timing files only
     out = [
         heading("Deviations from the paper", "-"),
         f"{text(counts_sentence(cells, reruns))}  Each cell is compared by the principle ``config/tolerances.yaml`` "
         "states for its column; ``snakemake check`` fails on a failing cell.  Every cell: ``cells.csv`` in the "
-        "Comparison category; the cells of CPU seconds (Table 2's ``comp_*``) are counted here and listed only in the "
+        "Comparison category; the cells of CPU seconds (Table 2's ``comp_*``) are counted apart, never judged, and listed only in the "
         "timing file ``report/data/compare/cells-timing.csv`` (they move with the machine).\n",
     ]
     if len(failed):

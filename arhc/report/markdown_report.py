@@ -32,7 +32,7 @@ from arhc.atomic import write_text
 from arhc.report.claims import CLAIM_IDS, FAILS, HOLDS, IDENTITY, INCONCLUSIVE, NOT_EVALUATED, RESULT
 from arhc.report.manifest import FIGURES, TABLES
 from arhc.report.answer import answer_markdown
-from arhc.report.tolerance import counts_sentence, reason_numbers
+from arhc.report.tolerance import counts_sentence, failing_rows, reason_numbers
 
 PACKAGES = ("arhc", "numpy", "scipy", "pandas", "matplotlib", "numba", "cvxpy", "clarabel", "filterpy", "pyyaml", "snakemake")
 SESSION_GAP_S = 60.0  # idle time [s] that separates two Snakemake invocations in the job records
@@ -54,20 +54,26 @@ def software_versions() -> dict[str, str]:
     return versions
 
 
-def code_revision() -> str:
-    """``git describe`` of the checkout, ``-dirty`` when a tracked file outside ``report/`` differs.
+#: What a report's label leaves out: its own products and the prose about them, so that the commit
+#: of a regenerated report (or of the README) does not change the label of the code it ran.
+NOT_CODE = (":(top,exclude)report", ":(top,exclude)docs", ":(top,exclude,glob)*.md", ":(top,exclude)CITATION.cff")
 
-    The full run writes its committed outputs into ``report/`` before the report is written, so
-    ``git describe --dirty`` would call every regenerated report dirty; what the label must tell
-    is whether the code, the configuration or the paper's values differed from the revision.
+
+def code_revision() -> str:
+    """The last commit that changed the code, the configuration or the paper's values (anything
+    but :data:`NOT_CODE`), ``-dirty`` when such a tracked file differs from it.
+
+    The full run writes its committed outputs into ``report/`` before the report is written, and
+    the report is committed after the run, so neither ``git describe --dirty`` nor ``HEAD`` would
+    say which code made it: a second run of the report's commit must print the same label.
     """
 
     def git(*args: str) -> str:
         return subprocess.run(["git", *args], capture_output=True, text=True, check=True, timeout=10).stdout.strip()
 
     try:
-        changed = git("status", "--porcelain", "--untracked-files=no", "--", ":(top)", ":(top,exclude)report")
-        return git("describe", "--always") + ("-dirty" if changed else "")
+        changed = git("status", "--porcelain", "--untracked-files=no", "--", ":(top)", *NOT_CODE)
+        return git("log", "-1", "--format=%h", "--", ":(top)", *NOT_CODE) + ("-dirty" if changed else "")
     except (OSError, subprocess.SubprocessError):
         return "unknown"
 
@@ -232,7 +238,7 @@ def claims_section(claims: pd.DataFrame) -> str:
 def tolerance_section(cells: pd.DataFrame, reruns: pd.DataFrame) -> str:
     """Counts (:func:`arhc.report.tolerance.counts_sentence`), failing cells, deviations with their
     reasons beside them, every cell; reasons numbered once for every report (``reason_numbers``)."""
-    failed = cells[cells["passed"].map(lambda p: str(p) == "False")]
+    failed = failing_rows(cells)
     numbers = reason_numbers(cells)
     counts = counts_sentence(cells, reruns)
     timing = cells["cell"].map(is_timing_cell)
@@ -245,8 +251,8 @@ def tolerance_section(cells: pd.DataFrame, reruns: pd.DataFrame) -> str:
         "`not_compared` one cannot be compared (Matlab seconds); both stay inside a regression band around the "
         "committed full run (config/regression_bands.yaml), and every cost stays above the straight-line bound "
         "of its leg.  `snakemake check` fails on a failing cell.  "
-        f"The {int(timing.sum())} cells of CPU seconds (Table 2's `comp_*`) are counted here, and listed with their "
-        "numbers only in the timing files `data/compare/cells-timing.csv` and `tables/table2-timing.md` (they move "
+        f"The {int(timing.sum())} cells of CPU seconds (Table 2's `comp_*`) are counted apart and never judged, and listed "
+        "with their numbers only in the timing files `data/compare/cells-timing.csv` and `tables/table2-timing.md` (they move "
         "with the machine).\n"
     )
     if len(failed):

@@ -244,8 +244,12 @@ def failing_cells(compared: pd.DataFrame) -> list[str]:
     (CPU seconds, :func:`arhc.report.aggregate.is_timing_cell`) never fails: it moves with the
     machine and its load, and the work counts beside it are judged instead.
     """
-    failing = compared[compared["passed"].map(lambda passed: str(passed) == "False") & ~_timing(compared)]
-    return [_failure(r) for r in failing.itertuples()]
+    return [_failure(r) for r in failing_rows(compared).itertuples()]
+
+
+def failing_rows(compared: pd.DataFrame) -> pd.DataFrame:
+    """The rows of :func:`failing_cells` (timing cells never fail; ``passed`` may be text)."""
+    return compared[compared["passed"].map(lambda passed: str(passed) == "False") & ~_timing(compared)]
 
 
 def _failure(r: Any) -> str:

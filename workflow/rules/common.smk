@@ -69,12 +69,14 @@ SCENARIOS = list(config["scenarios"])
 
 #: Snakemake `priority` of a scenario's simulation jobs: the longest start first, so that both
 #: cores stay busy to the end (longest processing time first).  CPU seconds per seed in the
-#: committed run: exploration 0.6, navigation 0.3-0.4, standoff 0.3, intercept 0.06.
-SIMULATION_PRIORITY = {"exploration": 2, "intercept": 0}  # every other scenario: 1
+#: committed run: exploration 0.4, navigation 0.2-0.3, standoff 0.25, intercept 0.04; a main-grid
+#: job runs 100 seeds (20-40 s), above a reading's (10 seeds of each setting; its priority is its
+#: number of settings, at most 6).
+SIMULATION_PRIORITY = {"exploration": 9, "intercept": 7}  # every other scenario: 8
 
 
 def simulation_priority(wildcards):
-    return SIMULATION_PRIORITY.get(wildcards.scenario, 1)
+    return SIMULATION_PRIORITY.get(wildcards.scenario, 8)
 
 
 #: Software of every rule (see the file; the default profile runs in the project's venv).
