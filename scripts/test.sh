@@ -12,6 +12,6 @@ snakemake --forceall --configfile config/ci.yaml
 # runs are deterministic: the re-simulated seeds must equal the committed full run's exactly
 python scripts/same_as_committed.py output/ci/report/data report/data
 # the HTML report of the small pipeline, opened in headless Chromium (skips, with its reason, without one)
-snakemake --configfile config/ci.yaml --report "$PWD/output/ci/report.html"   # workdir: output/ci; the stylesheet comes from the profile
+snakemake --configfile config/ci.yaml --report "$PWD/output/ci/report.html" --report-stylesheet "$PWD/workflow/report/report.css"   # workdir: output/ci
 ARHC_HTML_REPORT=output/ci/report.html pytest -q -p no:xdist -rs tests/test_html_report.py
 echo "small pipeline: OK (output/ci/report/index.md)"

@@ -13,7 +13,3 @@ printshellcmds: false     # every rule runs a script: the shell command would pr
 keep-going: false          # stop at the first failing job
 show-failed-logs: true
 quiet: [host, rules]       # per job: its finished line, progress and time left; per seed: its line. `--quiet host` shows every job's rule block again (README, Console output)
-# `snakemake --report report.html` uses the project's stylesheet (workflow/report/report.css: the
-# front page starts at the top instead of being centred).  A path relative to this folder, which
-# Snakemake makes absolute, so it holds for every configuration's output folder.
-report-stylesheet: ../../workflow/report/report.css
