@@ -18,13 +18,12 @@ import pandas as pd
 
 from arhc.report import answer
 from arhc.report.statistics import format_interval, format_number
-from arhc.report.aggregate import is_timing_cell
 from arhc.report.checked_files import read_claims, read_csv
 from arhc.report.claims import CLAIM_IDS, FAILS, HOLDS, IDENTITY, INCONCLUSIVE, NOT_EVALUATED, RESULT
 from arhc.report.manifest import TABLES
 from arhc.atomic import write_text
 from arhc.report.markup import rst_literal, rst_text
-from arhc.report.tolerance import counts_sentence, failing_rows, reason_numbers
+from arhc.report.tolerance import counts_sentence, failing_rows, reason_numbers, timing_rows
 
 VERDICT_TEXT = {HOLDS: "holds", FAILS: "does not hold", INCONCLUSIVE: "inconclusive", NOT_EVALUATED: "not evaluated", IDENTITY: "identity"}
 
@@ -87,7 +86,7 @@ def deviations_section(cells: pd.DataFrame, reruns: pd.DataFrame) -> str:
     that do not reproduce the paper, grouped by their reason (numbered as in ``index.md``)."""
     failed = failing_rows(cells)
     numbers = reason_numbers(cells)
-    deviating = cells[(cells["kind"] == "deviates") & ~cells["cell"].map(is_timing_cell)]  # CPU seconds: timing files only
+    deviating = cells[(cells["kind"] == "deviates") & ~timing_rows(cells)]  # CPU seconds: timing files only
     out = [
         heading("Deviations from the paper", "-"),
         f"{text(counts_sentence(cells, reruns))}  Each cell is compared by the principle ``config/tolerances.yaml`` "

@@ -25,14 +25,13 @@ import pandas as pd
 
 from arhc.report import paper_readings as readings_module
 from arhc.report.statistics import format_interval, format_number
-from arhc.report.aggregate import is_timing_cell
 from arhc.report.checked_files import read_claims, read_csv
 from arhc.report.markup import markdown_text
 from arhc.atomic import write_text
 from arhc.report.claims import CLAIM_IDS, FAILS, HOLDS, IDENTITY, INCONCLUSIVE, NOT_EVALUATED, RESULT
 from arhc.report.manifest import FIGURES, TABLES
 from arhc.report.answer import answer_markdown
-from arhc.report.tolerance import counts_sentence, failing_rows, reason_numbers
+from arhc.report.tolerance import counts_sentence, failing_rows, reason_numbers, timing_rows
 
 PACKAGES = ("arhc", "numpy", "scipy", "pandas", "matplotlib", "numba", "cvxpy", "clarabel", "filterpy", "pyyaml", "snakemake")
 SESSION_GAP_S = 60.0  # idle time [s] that separates two Snakemake invocations in the job records
@@ -241,7 +240,7 @@ def tolerance_section(cells: pd.DataFrame, reruns: pd.DataFrame) -> str:
     failed = failing_rows(cells)
     numbers = reason_numbers(cells)
     counts = counts_sentence(cells, reruns)
-    timing = cells["cell"].map(is_timing_cell)
+    timing = timing_rows(cells)
     cells = cells[~timing]  # counted; their CPU seconds are in the timing files only
     deviating = cells[cells["kind"] == "deviates"]
     out = ["## Comparison with the paper's tables\n"]

@@ -223,7 +223,7 @@ def regression_bands(tables: Iterable[str | Path], paper: str | Path, tolerances
         if name not in tol or tol[name].kind not in BANDED:
             continue
         value = float(cell["value"])
-        if str(cell["column"]).startswith("comp_"):
+        if is_timing_cell(cell["column"]):
             bands[name] = sorted([value / TIMING_BAND_FACTOR, value * TIMING_BAND_FACTOR])
         else:
             bands[name] = [float(cell["ci_low"]), float(cell["ci_high"])]
@@ -249,7 +249,7 @@ def failing_cells(compared: pd.DataFrame) -> list[str]:
 
 def failing_rows(compared: pd.DataFrame) -> pd.DataFrame:
     """The rows of :func:`failing_cells` (timing cells never fail; ``passed`` may be text)."""
-    return compared[compared["passed"].map(lambda passed: str(passed) == "False") & ~_timing(compared)]
+    return compared[compared["passed"].map(lambda passed: str(passed) == "False") & ~timing_rows(compared)]
 
 
 def _failure(r: Any) -> str:
@@ -274,8 +274,8 @@ def failing_reruns(compared: pd.DataFrame) -> list[str]:
     return [f"re-run {r.rerun} differs from {r.batch}: {r.difference}" for r in compared.itertuples() if str(r.identical) != "True"]
 
 
-def _timing(cells: pd.DataFrame) -> pd.Series:
-    """Which rows of compared ``cells`` are timing cells."""
+def timing_rows(cells: pd.DataFrame) -> pd.Series:
+    """Which rows of compared ``cells`` are timing cells (:func:`arhc.report.aggregate.is_timing_cell`)."""
     return cells["cell"].map(is_timing_cell).astype(bool)
 
 
@@ -294,7 +294,7 @@ def cell_counts(cells: pd.DataFrame) -> dict[str, Any]:
     count, in the order of :data:`KINDS`), the ``deviating`` and ``not_compared`` ones (judged by
     their regression band) and the ``failed``.
     """
-    timing = _timing(cells)
+    timing = timing_rows(cells)
     cells = cells[~timing]
     kinds, compared = cells["kind"].value_counts(), ~cells["kind"].isin(BANDED)
     return {
