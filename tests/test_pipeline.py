@@ -223,27 +223,28 @@ def test_every_reading_has_jobs_and_one_reading_seed_reruns_alone() -> None:
 def test_the_committed_copies_hold_the_configured_grid() -> None:
     """Every committed aggregate under report/data holds exactly the (setting, seed) runs the
     config asks for: a fresh clone treats these copies as up to date (keep.smk), so a copy made
-    under another grid would be read as this one's (or stop the run), never rebuilt."""
-    import pandas as pd
-
-    from arhc.report.checked_files import check_grid
+    under another grid would be read as this one's (or stop the run), never rebuilt.  Checked by
+    the readers' own grid check (checked_files.read_legs under expect_config)."""
+    from arhc.report.checked_files import expect_config, expected_grid, read_legs
     from arhc.report.readings_config import readings_of
 
     config = full_config()
-    grids = {}
-    for scenario, spec in config["scenarios"].items():
-        seeds = spec.get("seeds", config["seeds"])
-        grids[f"report/data/{scenario}/legs.csv"] = (scenario, spec["settings"], range(seeds["first"], seeds["first"] + seeds["count"]))
-    for reading in readings_of(config["readings"]).values():
-        for scenario in reading.scenarios:
-            grids[f"report/data/readings/{reading.name}/{scenario}/legs.csv"] = (scenario, config["scenarios"][scenario]["settings"], reading.seeds)
-    for path, (scenario, settings, seeds) in grids.items():
-        frame = pd.read_csv(ROOT / path)
-        check_grid(path, frame, settings, list(seeds), scenario)  # raises naming the file
-        assert set(frame["setting"]) == set(settings), f"{path}: settings {sorted(set(frame['setting']))}, configured {settings}"
-        assert set(frame["seed"]) == set(seeds), f"{path}: seeds differ from the configured {seeds}"
+    configured = {f"report/data/{scenario}/legs.csv" for scenario in config["scenarios"]} | {
+        f"report/data/readings/{reading.name}/{scenario}/legs.csv"
+        for reading in readings_of(config["readings"]).values()
+        for scenario in reading.scenarios
+    }
     committed = {str(path.relative_to(ROOT)) for path in (ROOT / "report/data").glob("**/legs.csv")}
-    assert committed == set(grids), f"committed aggregates of no configured grid: {sorted(committed - set(grids))}"
+    assert committed == configured, f"committed, of no configured grid: {sorted(committed - configured)}; missing: {sorted(configured - committed)}"
+    expect_config(config)
+    try:
+        for path in sorted(configured):
+            frame = read_legs(ROOT / path)  # raises naming the file: runs outside the grid, or missing
+            _, settings, seeds = expected_grid(ROOT / path)
+            assert set(frame["setting"]) == set(settings), f"{path}: settings {sorted(set(frame['setting']))}, configured {settings}"
+            assert set(frame["seed"]) == set(seeds), f"{path}: seeds differ from the configured {seeds}"
+    finally:
+        expect_config({})
 
 
 @pytest.mark.slow
