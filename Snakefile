@@ -140,7 +140,8 @@ rule all:
 
 
 rule grid:
-    """The paper's tables, figures and claims from the 100-seed main grid, before the readings
-    (scripts/reproduce.sh runs it first; Figs. 6-8 also draw `figures.reading_beside`)."""
+    """The paper's tables, figures and claims from the 100-seed main grid, without re-simulating
+    the readings: their claims (the HTML pages) and Figs. 6-8's `figures.reading_beside` come from
+    their committed copies.  `snakemake` (scripts/reproduce.sh) builds everything in one call."""
     input:
         ALL_PRODUCTS,
