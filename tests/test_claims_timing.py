@@ -62,8 +62,6 @@ def perturbed_timing(legs: pd.DataFrame, seed: int, low: float = 0.7, high: floa
     return out
 
 
-@pytest.mark.data
-@pytest.mark.slow
 def verdicts(frame: pd.DataFrame) -> pd.Series:
     return frame[frame["level"] == "claim"].set_index("claim")["verdict"]
 
