@@ -46,8 +46,8 @@ class LegResult:
     counted, independent of the machine: docs/readings.md#compute-counted), ``replans`` and
     ``fallbacks`` (re-plans that kept the random-search start) count planner calls;
     ``min_clearance_m`` is the closest true distance to a trunk surface (to the target in the
-    intercept, to the target's centre in the standoff).  The last two fields only exist where
-    the mission measures them (``None`` is left out of the result).
+    intercept, to the target's centre in the standoff).  The fields from ``info_cost`` on
+    only exist where the mission measures them (``None`` is left out of the result).
     """
 
     name: str
@@ -65,6 +65,10 @@ class LegResult:
     mean_horizon_s: float
     info_cost: float | None = None  # the flown information cost (SLAM missions)
     safety_violation_steps: int | None = None  # steps closer than r_safe to a true trunk (SLAM missions)
+    # NEES of the SLAM estimate averaged over the leg's camera epochs (SLAM missions, arhc.sim.nees)
+    position_nees: float | None = None  # vehicle position, 2 dof
+    pose_nees: float | None = None  # pose [x, y, psi], 3 dof
+    landmark_nees: float | None = None  # mapped landmarks, 2 dof each, pooled over epochs and landmarks
 
     def as_dict(self) -> dict[str, Any]:
         return {key: value for key, value in asdict(self).items() if value is not None}

@@ -45,18 +45,6 @@ from arhc.report.tolerance import Tolerance, cell_name
 PAPER_RUNS = 100
 
 
-
-
-
-
-
-
-
-
-
-
-
-
 # -- evidence under a reading ------------------------------------------------------------------
 def on_seeds(evidence: claims.Evidence, seeds: Iterable[int]) -> claims.Evidence:
     """The same evidence restricted to ``seeds`` (legs and traced runs)."""
@@ -238,8 +226,11 @@ def markdown(
     verdicts: pd.DataFrame,
     cells: pd.DataFrame,
     full_claims: pd.DataFrame,
+    closed_loop: Sequence[str] = (),
 ) -> str:
-    """The report's Readings section: the quantities, claims under each reading, deviating cells."""
+    """The report's Readings section: the quantities, the closed loop under each reading
+    (``closed_loop``: lines of ``arhc.report.closed_loop.closed_loop_markdown``), claims under
+    each reading, deviating cells."""
     names = list(readings)
     cells = cells.assign(within=cells["within"].map(lambda v: v is True or str(v) == "True"))  # as read back from CSV
     out = ["# Readings: what the paper leaves unstated", "",
@@ -248,6 +239,7 @@ def markdown(
            "same seeds for both (paired bootstrap CIs, arhc/report/paper_readings.py).  A claim is *robust* when no "
            "alternative changes its verdict.", ""]
     out += quantities_markdown(section, readings)
+    out += closed_loop
 
     robust = robustness(verdicts, readings).set_index("claim")
     out += ["## Claims under every reading", "",

@@ -15,7 +15,8 @@ landmark-runs).  Used by ``benchmarks/consistency.py`` and ``tests/test_consiste
 (docs/readings.md#slam-estimator).
 
 The loop flown is the unchanged ``ClosedLoop`` (its results are the run's, bit for bit); only
-the camera epochs are observed.
+the NEES it measures at each camera epoch (``arhc.sim.nees``) is kept epoch by epoch, where a
+run's legs keep their averages.
 """
 
 from __future__ import annotations
@@ -25,12 +26,11 @@ from typing import Any, Mapping
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.stats import chi2
 
 from threadpoolctl import threadpool_limits
 
 from arhc.sim import missions
-from arhc.sim.dynamics import wrap_angle
+from arhc.sim.nees import chi2_interval
 from arhc.sim.simulation import ClosedLoop
 from arhc.sim.world import seed_streams
 
@@ -84,18 +84,9 @@ class _RecordingLoop(ClosedLoop):
 
     def _vision(self):  # type: ignore[override]
         new_ids = super()._vision()
-        slam = self.slam
-        error = np.array([*(self.true_pose[:2] - slam.pose[:2]), wrap_angle(self.true_pose[2] - slam.pose[2])])
-        pose_cov = slam.P[:3, :3]
-        position = float(error[:2] @ np.linalg.solve(pose_cov[:2, :2], error[:2]))
-        pose = float(error @ np.linalg.solve(pose_cov, error))
-        ids = slam.landmark_ids
-        total = 0.0
-        if len(ids):
-            offsets = self.truth.landmarks[ids] - slam.landmark_positions()
-            total = float(np.einsum("ki,kij,kj->", offsets, np.linalg.inv(slam.landmark_covariances()), offsets))
-        self.epochs.append((self.t, self.leg_index, position, pose, total, len(ids),
-                            float(np.hypot(*error[:2])), float(np.sqrt(np.trace(pose_cov[:2, :2])))))
+        n = self.nees
+        self.epochs.append((self.t, self.leg_index, n.position, n.pose, n.landmark_sum, n.landmarks,
+                            n.position_error_m, n.position_sigma_m))
         return new_ids
 
 
@@ -121,20 +112,6 @@ def run_consistency(scenario: str, setting: str, seed: int, params: Mapping[str,
         landmark_nees_sum=columns[4], landmarks=columns[5].astype(np.int64), position_error_m=columns[6],
         position_sigma_m=columns[7], full_updates=slam.full_updates, consider_updates=slam.consider_updates,
     )
-
-
-def chi2_interval(dof: int, runs: int, confidence: float = 0.95) -> tuple[float, float]:
-    """Two-sided interval of the average of ``runs`` independent ``dof``-dof NEES values.
-
-    ``runs * mean ~ chi2(runs * dof)``, so the interval is ``chi2.ppf([a/2, 1 - a/2], runs dof) / runs``.
-    """
-    if dof < 1 or runs < 1:
-        raise ValueError(f"dof and runs must be >= 1, got {dof} and {runs}")
-    if not 0.0 < confidence < 1.0:
-        raise ValueError(f"confidence must be in (0, 1), got {confidence}")
-    alpha = 1.0 - confidence
-    low, high = chi2.ppf([alpha / 2.0, 1.0 - alpha / 2.0], runs * dof) / runs
-    return float(low), float(high)
 
 
 def summarise(runs: list[ConsistencyRun], confidence: float = 0.95) -> dict[str, float]:

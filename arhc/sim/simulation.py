@@ -20,6 +20,7 @@ from . import horizon
 from .costs import PlanningProblem, Weights, mahalanobis_shapes
 from .dynamics import arc_step
 from .information import position_information_traces
+from .nees import EpochNees, LegNees, epoch_nees
 from .planner import PlanResult, plan
 from .schedule import ReplanSchedule, ScheduleOptions
 from arhc.run_result import SLAM_TRACE_KEYS, LegResult
@@ -109,6 +110,7 @@ class ClosedLoop:
             self.slam.add_landmark_priors(np.arange(len(truth.prior_means)), truth.prior_means, truth.prior_covs)
         self.rate = horizon.UncertaintyRate()
         self.in_view = np.empty(0, dtype=np.int64)  # landmarks measured at the last camera epoch
+        self.nees: EpochNees | None = None  # of the estimate after the last camera epoch
         self.vision_every = max(1, int(round(1.0 / (config.camera.rate_hz * config.dt))))
         self.record = record
         self.log: dict[str, list[Any]] = {k: [] for k in SLAM_TRACE_KEYS if k != "trees"}
@@ -170,6 +172,7 @@ class ClosedLoop:
         current: PlanResult | None = None
         new_landmark = False  # a trigger event at the last camera epoch (Sec. IV (a))
         info_cost = 0.0
+        nees = LegNees()
         start_t = self.t
         tally = np.array([0.0, np.inf, 0.0, 0.0, 0.0, 0.0])  # see _fly_steps
         steps, n_steps = 0, int(round(leg.time_limit_s / cfg.dt))
@@ -187,6 +190,7 @@ class ClosedLoop:
             if status == CAMERA_EPOCH:
                 new_landmark = len(self._vision()) > 0
                 info_cost += self.information_cost()
+                nees.add(self.nees)
                 if leg.goal_radius is not None and in_goal_region(self.slam.pose, self._goal(leg), leg.goal_radius):
                     tally[REACHED] = 1.0
                     if leg.stop_at_goal:
@@ -212,6 +216,7 @@ class ClosedLoop:
             mean_horizon_s=schedule.mean_horizon_s,
             info_cost=info_cost,
             safety_violation_steps=int(violations),
+            **nees.averages(),
         )
 
     # -- truth, sensors, estimator -----------------------------------------------------------------
@@ -274,6 +279,7 @@ class ClosedLoop:
         self.rate.update(self.t, seen, self.slam.p_rel(seen) if len(seen) else np.empty((0, 2, 2)))
         triggers = new_ids if options.trigger == "new-landmark" else np.setdiff1d(ids, self.in_view)
         self.in_view = ids
+        self.nees = epoch_nees(self.true_pose, self.truth.landmarks, self.slam)
         if self.record:
             self._snapshot()
         return triggers

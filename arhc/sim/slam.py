@@ -576,6 +576,13 @@ class BearingSlam:
         """Estimated pose ``[x, y, psi]`` with ``psi`` in ``[-pi, pi)``."""
         return self._x[:3].copy()
 
+    def estimate_views(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """The state estimate ``(8 + 2L,)`` and its covariance as read-only views: no copy, for
+        diagnostics at every epoch (``arhc.sim.nees``)."""
+        x, P = self._x[: self._n], self._P[: self._n, : self._n]
+        x.flags.writeable = P.flags.writeable = False
+        return x, P
+
     @property
     def speed(self) -> float:
         """Estimated speed ``|[u, v]|`` [m/s] (the ``u_hat`` of eqs. 34-35)."""

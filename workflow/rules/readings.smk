@@ -133,6 +133,8 @@ rule readings_report:
         cells=expand("results/readings/{reading}/cells.csv", reading=READINGS),
         claims="report/data/claims.csv",
         claims_timing="report/data/claims-timing.csv",
+        legs=aggregate_files(SCENARIOS),
+        reading_legs=[path for reading in READINGS for path in reading_aggregates(reading)],
         tables=expand("report/tables/{table}.csv", table=[t for t in readings_module.JUDGED_TABLES if t in TABLES]),
         timing_tables=expand(
             "report/tables/{table}-timing.csv", table=[t for t in readings_module.JUDGED_TABLES if t in TABLES]
@@ -154,6 +156,7 @@ rule readings_report:
     params:
         section=config["readings"],
         readings=list(READINGS),
+        seeds=sorted({seed for reading in READINGS.values() for seed in reading.seeds}),
     script:
         "../scripts/readings_report.py"
 
