@@ -348,9 +348,12 @@ NUMERICAL = ("numpy", "scipy", "numba", "llvmlite", "pandas", "matplotlib", "cvx
 
 
 @pytest.mark.slow
-def test_parsing_the_workflow_loads_no_numerical_library() -> None:
+def test_parsing_the_workflow_loads_no_numerical_library(tmp_path) -> None:
+    # an empty output folder: where a run left Snakemake's metadata, Snakemake itself imports
+    # pandas to compare the jobs' params (a second `bash scripts/test.sh` failed here)
     run = subprocess.run(
-        [sys.executable, "-c", PARSE_ONLY, ",".join(NUMERICAL), "--dry-run", "--configfile", "config/ci.yaml"],
+        [sys.executable, "-c", PARSE_ONLY, ",".join(NUMERICAL), "--dry-run", "--configfile", "config/ci.yaml",
+         "--config", f"output_dir={tmp_path}"],
         capture_output=True, text=True, timeout=300, cwd=ROOT,
     )  # fmt: skip
     assert run.returncode == 0, run.stdout + run.stderr
