@@ -3,7 +3,7 @@
 import pandas as pd
 import pytest
 
-from arhc.report.closed_loop import closed_loop_markdown, closed_loop_rows
+from arhc.report.closed_loop import answer_markdown, closed_loop_markdown, closed_loop_rows
 from arhc.sim.nees import chi2_interval
 
 
@@ -42,3 +42,14 @@ def test_legs_simulated_before_the_nees_are_refused_with_the_reading_named():
     legs = _legs("nav-fixed", [True] * 8, [2.0] * 8, [1.0] * 8).drop(columns="landmark_nees")
     with pytest.raises(ValueError, match="reading 'range-gauss5'.*landmark_nees"):
         closed_loop_rows({"range-gauss5": legs}, seeds=[0, 1])
+
+
+def test_the_answer_names_the_readings_short_of_their_goals_or_above_the_interval():
+    good = _legs("nav-info", [True] * 8, [2.0] * 8, [1.0] * 8)
+    lost = _legs("nav-info", [True] * 7 + [False], [2.0] * 4 + [9.0] * 4, [1.0] * 8)
+    rows = closed_loop_rows({"default": good, "bearing-variance": lost}, seeds=[0, 1])
+    text = answer_markdown(rows)
+    assert "under the default and 1 alternative readings, 15 of 16 there-and-back legs reach their goal" in text
+    assert "(not all under `bearing-variance` in nav-info (7 of 8))" in text
+    assert "overconfident) in some setting: `bearing-variance` in nav-info (up to 9.00)" in text
+    assert "not all" not in answer_markdown(closed_loop_rows({"default": good}, seeds=[0, 1]))

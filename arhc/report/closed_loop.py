@@ -19,10 +19,13 @@ The default reading is the main grid on the same seeds.
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from pathlib import Path
+from typing import Any
 
 import pandas as pd
 
+from arhc.report.aggregate import read_frame
 from arhc.report.statistics import format_number
 from arhc.sim.nees import chi2_interval
 
@@ -31,6 +34,15 @@ NEES_COLUMNS = ("position_nees", "landmark_nees")
 #: The missions shown: the there-and-back navigation, whose legs have a goal to reach.
 NAVIGATION = ("nav-fixed", "nav-mahalanobis", "nav-info")
 DEFAULT = "default"
+
+
+def read_legs(default: Iterable[str | Path], readings: Iterable[str | Path]) -> dict[str, pd.DataFrame]:
+    """The legs frames by reading: ``default`` the main grid's ``legs.csv`` files, ``readings``
+    those under ``report/data/readings/<reading>/<scenario>/``, each checked when read."""
+    by_reading: dict[str, list[pd.DataFrame]] = {DEFAULT: [read_frame(path) for path in default]}
+    for path in readings:
+        by_reading.setdefault(Path(path).parent.parent.name, []).append(read_frame(path))
+    return {name: pd.concat(frames, ignore_index=True) for name, frames in by_reading.items() if frames}
 
 
 def closed_loop_rows(legs: Mapping[str, pd.DataFrame], seeds: Sequence[int]) -> pd.DataFrame:
@@ -105,3 +117,30 @@ def closed_loop_markdown(rows: pd.DataFrame) -> list[str]:
                    f"{_range(row, 'landmark_nees')} | {_costs(row, 'there')} | {_costs(row, 'back')} |")
     out.append("")
     return out
+
+
+def answer_markdown(rows: pd.DataFrame) -> str:
+    """A paragraph for the top of report/index.md: legs reached and position NEES under every reading."""
+    if rows.empty:
+        return ""
+    unreached = rows[rows["reached"] < rows["legs"]]
+    over = rows[rows["position_nees_high"] > rows["interval_high"]]
+    under = rows[rows["position_nees_low"] < rows["interval_low"]]
+    readings = sorted(set(rows["reading"]) - {DEFAULT})
+
+    def listed(frame: pd.DataFrame, what: Callable[[Any], str]) -> str:
+        return ", ".join(f"`{r.reading}` in {r.scenario} ({what(r)})" for r in frame.itertuples()) or "none"
+
+    intervals = sorted({(n, round(lo, 2), round(hi, 2)) for n, lo, hi in rows[["seeds", "interval_low", "interval_high"]].itertuples(index=False)})
+    return (
+        f"**The closed loop under every reading** (the regime the paper stresses included: wide first-sight priors, "
+        f"bearing noise 0.1 rad; [readings.md](readings.md#the-closed-loop-under-each-reading-legs-reached-consistency-cost)): "
+        f"under the default and {len(readings)} alternative readings, {int(rows['reached'].sum()):,} of "
+        f"{int(rows['legs'].sum()):,} there-and-back legs reach their goal"
+        + (f" (not all under {listed(unreached, lambda r: f'{r.reached} of {r.legs}')})" if len(unreached) else "")
+        + f".  The settings' mean position NEES lie between "
+        f"{rows['position_nees_low'].min():.2f} and {rows['position_nees_high'].max():.2f} (a consistent filter averages 2; "
+        + "; ".join(f"{lo:.2f}-{hi:.2f} is the 95 % interval of a {n}-run average" for n, lo, hi in intervals)
+        + f"); above it (overconfident) in some setting: {listed(over, lambda r: f'up to {r.position_nees_high:.2f}')}; "
+        f"below it (underconfident) in some setting: {len(under)} of the {len(rows)} (reading, scenario) pairs.\n"
+    )

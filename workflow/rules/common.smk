@@ -351,6 +351,8 @@ ALL_PRODUCTS = [
 from arhc.report import readings_config as readings_module
 
 READINGS = readings_module.readings_of(config["readings"])
+#: Every seed a reading flies: the main grid's legs on them are the default's side (arhc/report/closed_loop.py).
+READING_SEEDS = sorted({seed for reading in READINGS.values() for seed in reading.seeds})
 #: Scenarios whose claims read traces: their reading runs write a trace for every seed.
 TRACED_READING_SCENARIOS = ("intercept", "standoff")
 READING_RUN = "results/readings/{reading}/{scenario}/{setting}/seed{seed}.json"

@@ -156,7 +156,7 @@ rule readings_report:
     params:
         section=config["readings"],
         readings=list(READINGS),
-        seeds=sorted({seed for reading in READINGS.values() for seed in reading.seeds}),
+        seeds=READING_SEEDS,
     script:
         "../scripts/readings_report.py"
 

@@ -16,6 +16,8 @@ rule report_index:
         reruns="report/data/compare/reruns.csv",
         readings="report/data/readings/verdicts.csv",
         reading_cells="report/data/readings/cells.csv",
+        legs=aggregate_files(SCENARIOS),
+        reading_legs=[path for reading in READINGS for path in reading_aggregates(reading)],
         code=code("report.py"),
     output:
         index="report/index.md",
@@ -28,6 +30,7 @@ rule report_index:
     params:
         config=config,
         benchmarks=benchmark_files(),
+        reading_seeds=READING_SEEDS,
     message:
         "report -> {output}"
     script:

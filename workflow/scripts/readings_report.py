@@ -1,7 +1,6 @@
 """report/readings.md and its data: the closed loop, claims and deviating cells under every reading."""
 
 import sys
-from pathlib import Path
 
 import pandas as pd
 
@@ -20,12 +19,7 @@ tolerances = tolerance.load_tolerances(inp.tolerances, inp.paper)
 full = paper_readings.judge_cells(pd.concat([aggregate.read_frame(p, timing=True) for p in inp.tables], ignore_index=True), tolerances)
 cells = pd.concat([full.assign(reading="full", paired_with=""), *[aggregate.read_frame(p) for p in inp.cells]], ignore_index=True)
 full_claims = aggregate.read_frame(inp.claims, timing=True)
-reading_legs: dict[str, list[pd.DataFrame]] = {}
-for path in inp.reading_legs:  # report/data/readings/<reading>/<scenario>/legs.csv
-    reading_legs.setdefault(Path(path).parent.parent.name, []).append(aggregate.read_frame(path))
-legs = {"default": pd.concat([aggregate.read_frame(p) for p in inp.legs], ignore_index=True),
-        **{name: pd.concat(frames, ignore_index=True) for name, frames in reading_legs.items()}}
-loop_rows = closed_loop.closed_loop_rows(legs, snakemake.params.seeds)
+loop_rows = closed_loop.closed_loop_rows(closed_loop.read_legs(inp.legs, inp.reading_legs), snakemake.params.seeds)
 aggregate.write_frame(verdicts, snakemake.output.verdicts)
 # Table 2's CPU-second cells (they move with the machine) in files of their own
 timing = cells["cell"].map(aggregate.is_timing_cell)

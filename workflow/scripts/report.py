@@ -19,4 +19,7 @@ markdown_report.write_index(
     benchmarks=snakemake.params.benchmarks,
     readings=snakemake.input.readings,
     reading_cells=snakemake.input.reading_cells,
+    legs=snakemake.input.legs,
+    reading_legs=snakemake.input.reading_legs,
+    reading_seeds=snakemake.params.reading_seeds,
 )
