@@ -51,5 +51,5 @@ def test_the_answer_names_the_readings_short_of_their_goals_or_above_the_interva
     text = answer_markdown(rows)
     assert "under the default and 1 alternative readings, 15 of 16 there-and-back legs reach their goal" in text
     assert "(not all under `bearing-variance` in nav-info (7 of 8))" in text
-    assert "overconfident) in some setting: `bearing-variance` in nav-info (up to 9.00)" in text
+    assert "overconfident) in some setting: `bearing-variance` in nav-info (up to 9.00 and 2.00)" in text
     assert "not all" not in answer_markdown(closed_loop_rows({"default": good}, seeds=[0, 1]))

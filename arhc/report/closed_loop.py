@@ -120,11 +120,11 @@ def closed_loop_markdown(rows: pd.DataFrame) -> list[str]:
 
 
 def answer_markdown(rows: pd.DataFrame) -> str:
-    """A paragraph for the top of report/index.md: legs reached and position NEES under every reading."""
+    """A paragraph for the top of report/index.md: legs reached and NEES under every reading."""
     if rows.empty:
         return ""
     unreached = rows[rows["reached"] < rows["legs"]]
-    over = rows[rows["position_nees_high"] > rows["interval_high"]]
+    over = rows[(rows["position_nees_high"] > rows["interval_high"]) | (rows["landmark_nees_high"] > rows["interval_high"])]
     under = rows[rows["position_nees_low"] < rows["interval_low"]]
     readings = sorted(set(rows["reading"]) - {DEFAULT})
 
@@ -141,6 +141,8 @@ def answer_markdown(rows: pd.DataFrame) -> str:
         + f".  The settings' mean position NEES lie between "
         f"{rows['position_nees_low'].min():.2f} and {rows['position_nees_high'].max():.2f} (a consistent filter averages 2; "
         + "; ".join(f"{lo:.2f}-{hi:.2f} is the 95 % interval of a {n}-run average" for n, lo, hi in intervals)
-        + f"); above it (overconfident) in some setting: {listed(over, lambda r: f'up to {r.position_nees_high:.2f}')}; "
-        f"below it (underconfident) in some setting: {len(under)} of the {len(rows)} (reading, scenario) pairs.\n"
+        + "); the position or landmark NEES above it (overconfident) in some setting: "
+        + listed(over, lambda r: f"up to {r.position_nees_high:.2f} and {r.landmark_nees_high:.2f}") + "; "
+        f"the position NEES below it (underconfident) in some setting: {len(under)} of the {len(rows)} (reading, "
+        "scenario) pairs.\n"
     )
