@@ -230,7 +230,7 @@ def test_committed_readings_keep_cpu_seconds_in_their_timing_files_only():
     """report/readings.md and readings-timing.md are what rule readings_report writes from the
     committed readings data (its per-reading inputs are their concatenation), and only the timing
     files hold Table 2's CPU-second cells."""
-    from arhc.report import paper_readings
+    from arhc.report import closed_loop, paper_readings
     from arhc.report.markdown_report import wrap_prose
 
     readings_data = DATA / "readings"
@@ -242,7 +242,10 @@ def test_committed_readings_keep_cpu_seconds_in_their_timing_files_only():
     cells = aggregate.read_frame(readings_data / "cells.csv", timing=True)
     claims_frame = aggregate.read_frame(DATA / "claims.csv", timing=True)
     is_timing_row = cells["cell"].map(aggregate.is_timing_cell)
-    text = wrap_prose(paper_readings.markdown(section, readings, verdicts, cells[~is_timing_row], claims_frame))
+    legs = closed_loop.read_legs(sorted(DATA.glob("*/legs.csv")), sorted(readings_data.glob("*/*/legs.csv")))
+    loop = closed_loop.closed_loop_rows(legs, sorted({seed for r in readings.values() for seed in r.seeds}))
+    text = wrap_prose(paper_readings.markdown(section, readings, verdicts, cells[~is_timing_row], claims_frame,
+                                              closed_loop.closed_loop_markdown(loop)))
     assert text == (ROOT / "report" / "readings.md").read_text()
     timing_text = wrap_prose(paper_readings.timing_markdown(cells[is_timing_row], readings))
     assert timing_text == (ROOT / "report" / "readings-timing.md").read_text()
