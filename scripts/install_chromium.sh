@@ -10,5 +10,6 @@ command -v apt-get >/dev/null || { echo "chromium: not installed (no apt-get)"; 
 [ "$(id -u)" = 0 ] || { echo "chromium: not installed (apt-get needs root)"; exit 0; }
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -qq
-apt-get install -y -qq --no-install-recommends chromium >/dev/null
+# with a colour-emoji font: the report marks verdicts with ✅ ❌ ❔, drawn as empty boxes without one
+apt-get install -y -qq --no-install-recommends chromium fonts-noto-color-emoji >/dev/null
 echo "chromium: $(chromium --version)"
