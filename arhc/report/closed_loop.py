@@ -92,7 +92,8 @@ def _range(row: Mapping, column: str) -> str:
 def _costs(row: Mapping, leg: str) -> str:
     if f"{leg}_mean" not in row or pd.isna(row[f"{leg}_mean"]):
         return "–"
-    return f"{format_number(row[f'{leg}_mean'])} ({format_number(row[f'{leg}_median'])}, {format_number(row[f'{leg}_max'])})"
+    mean, median, largest = (format_number(row[f"{leg}_{stat}"]) for stat in ("mean", "median", "max"))
+    return f"{mean} ({median}, {largest})"
 
 
 def closed_loop_markdown(rows: pd.DataFrame) -> list[str]:
@@ -102,19 +103,22 @@ def closed_loop_markdown(rows: pd.DataFrame) -> list[str]:
     intervals = "; ".join(f"[{low:.2f}, {high:.2f}] for {n} run{'s' if n > 1 else ''}" for n, low, high in
                           rows[["seeds", "interval_low", "interval_high"]].drop_duplicates().itertuples(index=False))
     out = ["## The closed loop under each reading: legs reached, consistency, cost", "",
-           "The there-and-back navigation on each reading's seeds, every setting and both legs; `default` is the "
-           "main grid on the same seeds.  A leg's NEES is the average over its camera epochs of the vehicle-position NEES (2 dof) "
-           "and of the mapped landmarks' (2 dof each, pooled); a setting's is the mean over its legs, and the column gives their range over the settings and how many lie inside the interval.  A "
-           "consistent filter averages 2; the 95 % interval of an average of that many runs at one epoch is "
-           f"{intervals} (chi-square, arhc/report/closed_loop.py), a wide yardstick for a time "
+           "The there-and-back navigation on each reading's seeds, every setting and both legs; `default` is "
+           "the main grid on the same seeds.  A leg's NEES is the average over its camera epochs of the "
+           "vehicle-position NEES (2 dof) and of the mapped landmarks' (2 dof each, pooled); a setting's is the "
+           "mean over its legs, and the column gives their range over the settings and how many lie inside "
+           "the interval.  A consistent filter averages 2; the 95 % interval of an average of that many runs at "
+           f"one epoch is {intervals} (chi-square, arhc/report/closed_loop.py), a wide yardstick for a time "
            "average: below it the filter is underconfident, above it overconfident.  Costs: mean (median, "
            "largest) over the legs, reached or not; a leg that did not reach its goal ran to the leg limit.", "",
-           "| reading | scenario | seeds | legs reached | position NEES (settings inside) | landmark NEES (settings inside) | cost there | cost back |",
+           "| reading | scenario | seeds | legs reached | position NEES (settings inside) "
+           "| landmark NEES (settings inside) | cost there | cost back |",
            "|---|---|---|---|---|---|---|---|"]
     for row in rows.to_dict("records"):
         reached = f"{row['reached']} of {row['legs']}" + ("" if row["reached"] == row["legs"] else " ⚠")
-        out.append(f"| {row['reading']} | {row['scenario']} | {row['seeds']} | {reached} | {_range(row, 'position_nees')} | "
-                   f"{_range(row, 'landmark_nees')} | {_costs(row, 'there')} | {_costs(row, 'back')} |")
+        out.append(f"| {row['reading']} | {row['scenario']} | {row['seeds']} | {reached} | "
+                   f"{_range(row, 'position_nees')} | {_range(row, 'landmark_nees')} | {_costs(row, 'there')} | "
+                   f"{_costs(row, 'back')} |")
     out.append("")
     return out
 
@@ -131,7 +135,8 @@ def answer_markdown(rows: pd.DataFrame) -> str:
     def listed(frame: pd.DataFrame, what: Callable[[Any], str]) -> str:
         return ", ".join(f"`{r.reading}` in {r.scenario} ({what(r)})" for r in frame.itertuples()) or "none"
 
-    intervals = sorted({(n, round(lo, 2), round(hi, 2)) for n, lo, hi in rows[["seeds", "interval_low", "interval_high"]].itertuples(index=False)})
+    intervals = sorted({(n, round(lo, 2), round(hi, 2))
+                        for n, lo, hi in rows[["seeds", "interval_low", "interval_high"]].itertuples(index=False)})
     return (
         f"**The closed loop under every reading** (the regime the paper stresses included: wide first-sight priors, "
         f"bearing noise 0.1 rad; [readings.md](readings.md#the-closed-loop-under-each-reading-legs-reached-consistency-cost)): "
