@@ -185,6 +185,33 @@ def test_the_report_says_when_the_information_cost_is_inert(tmp_path) -> None:
         return [tmp_path / "table4.md"]
 
     text = inert_terms_section(table(70_000.7))
-    assert "is inert under the default" in text and "at most 0.0010 %" in text and "2 paired cells" in text
+    assert "is inert under the default" in text and "2 paired cells" in text and "2 differ by less" in text
+    assert "Long back, by +0.0010 %" in text
+    # one cell of two above the threshold is not "nearly" inert: that takes most cells
     assert "changes the flights" in inert_terms_section(table(70_700.0))
     assert inert_terms_section([tmp_path / "table2.md"]) == ""
+
+
+def test_the_inert_section_counts_the_paired_legs_and_names_the_largest(tmp_path) -> None:
+    """Leg by leg: nav-info against nav-mahalanobis on the same setting, seed and leg; the legs of
+    other scenarios and the unpaired ones are left out; the paper's pairs are quoted beside ours."""
+    import pandas as pd
+
+    from arhc.report.markdown_report import inert_terms_section
+
+    cells = [("Long", "with_info_there", 50_000.0, 60_000.0), ("Long", "without_info_there", 50_000.0, 58_000.0),
+             ("Long", "with_info_back", 70_000.0, 80_000.0), ("Long", "without_info_back", 70_000.0, 72_000.0),
+             ("Short", "with_info_there", 50_100.0, 50_000.0), ("Short", "without_info_there", 50_000.0, 50_000.0)]
+    pd.DataFrame(cells, columns=["row", "column", "value", "paper"]).to_csv(tmp_path / "table4.csv", index=False)
+    legs = pd.DataFrame(
+        [(scenario, "Long", seed, "back", cost, time) for seed in range(3)
+         for scenario, cost, time in (("nav-info", 60_000.0 if seed == 2 else 70_000.0, 28.75),
+                                      ("nav-mahalanobis", 75_000.0 if seed == 2 else 70_000.0, 31.35))]
+        + [("nav-fixed", "Long", 0, "back", 1.0, 1.0), ("nav-info", "Short", 0, "there", 5.0, 1.0)],
+        columns=["scenario", "setting", "seed", "leg", "cost", "sim_time_s"])
+    text = inert_terms_section([tmp_path / "table4.md"], legs)
+    assert "is nearly inert under the default" in text and "2 differ by less than 0.1 %" in text
+    assert "the largest, Short there, by +0.2000 %" in text
+    assert "The paper's pairs differ by 0.0 % to 11.1 % (median 3.4 %)" in text
+    assert "2 of 3 paired legs" in text and "Long seed 2 back, by -20.0 %" in text
+    assert "(flight time 28.75 s against 31.35 s)" in text

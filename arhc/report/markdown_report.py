@@ -430,33 +430,67 @@ def closest_markdown(cells: pd.DataFrame, verdicts: pd.DataFrame, found: Mapping
 INERT_REL = 1e-3
 
 
-def inert_terms_section(tables: Sequence[str | Path]) -> str:
-    """Where a term of the paper's objective changes nothing under the default, with the number.
+def inert_terms_section(tables: Sequence[str | Path], legs: pd.DataFrame | None = None) -> str:
+    """Where a term of the paper's objective changes (almost) nothing under the default, with the numbers.
 
     The information cost (eq. 9, Table 3's W_info0) is the one term with a paired control: Table 4
-    holds nav-info (with it) beside nav-mahalanobis (without it) on the same seeds.  The largest
-    relative difference of its mean costs says whether the term moved the flights at all.
+    holds nav-info (with it) beside nav-mahalanobis (without it) on the same seeds.  The relative
+    differences of its mean costs, beside the paper's, say whether the term moved the flights;
+    ``legs`` (the main grid's legs frame) adds the same count leg by leg, naming the largest.
     """
     table4 = [Path(p) for p in tables if Path(p).stem == "table4"]
     if not table4 or not table4[0].with_suffix(".csv").exists():
         return ""
-    cells = pd.read_csv(table4[0].with_suffix(".csv")).set_index(["row", "column"])["value"]
-    ratios = [cells[(row, f"with_info_{leg}")] / cells[(row, f"without_info_{leg}")] - 1.0
-              for row in dict.fromkeys(r for r, _ in cells.index) for leg in ("there", "back")
-              if (row, f"with_info_{leg}") in cells.index and (row, f"without_info_{leg}") in cells.index]
-    if not ratios:
+    frame = pd.read_csv(table4[0].with_suffix(".csv")).set_index(["row", "column"])
+    pairs = [(row, leg) for row in dict.fromkeys(r for r, _ in frame.index) for leg in ("there", "back")
+             if {(row, f"with_info_{leg}"), (row, f"without_info_{leg}")} <= set(frame.index)]
+    if not pairs:
         return ""
-    largest = max(abs(r) for r in ratios)
-    verdict = ("is inert under the default" if largest < INERT_REL else "changes the flights under the default")
-    why = ("  1/trace(P_rel^-1) is at most the smallest variance of P_rel, which the bearings keep near "
-           "(sigma r)^2, so W_info0/eta_A is ~1e-7 of the navigation term whatever the first-sight prior: Figs. 7 "
-           "and 8 show the same flights, and Table 4's with/without comparison is one of equal paths "
-           "(docs/readings.md#first-sight-prior-and-bearing-noise)." if largest < INERT_REL else "")
-    return (f"## Terms of the objective that change nothing\n\nThe information cost (eq. 9, W_info0 = 2e-5 of "
-            f"Table 3) {verdict}: the mean costs of nav-info (with it) and nav-mahalanobis (without it) differ by at "
-            f"most {100 * largest:.4f} % over the {len(ratios)} paired cells of Table 4 (inert below "
-            f"{100 * INERT_REL:g} %).{why}\n")
 
+    def relative(column: str) -> pd.Series:
+        return pd.Series({pair: frame.loc[(pair[0], f"with_info_{pair[1]}"), column]
+                          / frame.loc[(pair[0], f"without_info_{pair[1]}"), column] - 1.0 for pair in pairs})
+
+    ours = relative("value")
+    largest = ours.abs().idxmax()
+    inert = int((ours.abs() < INERT_REL).sum())
+    verdict = ("is inert under the default" if inert == len(pairs)
+               else "is nearly inert under the default" if 2 * inert > len(pairs)
+               else "changes the flights under the default")
+    text = [f"The information cost (eq. 9, W_info0 = 2e-5 of Table 3) {verdict}: of the {len(pairs)} paired cells of "
+            f"Table 4 (nav-info with it, nav-mahalanobis without it, on the same seeds) {inert} differ by less than "
+            f"{100 * INERT_REL:g} % (the threshold of inert); the largest, {largest[0]} {largest[1]}, by "
+            f"{100 * ours[largest]:+.4f} %."]
+    paper = relative("paper").abs().dropna() if "paper" in frame.columns else pd.Series(dtype=float)
+    if not paper.empty:
+        text.append(f"The paper's pairs differ by {100 * paper.min():.1f} % to {100 * paper.max():.1f} % "
+                    f"(median {100 * paper.median():.1f} %).")
+    paired = _paired_legs(legs)
+    if paired is not None:
+        worst = paired.loc[paired["relative"].abs().idxmax()]
+        text.append(f"Leg by leg, {int((paired['relative'].abs() < INERT_REL).sum()):,} of {len(paired):,} paired "
+                    f"legs differ by less than {100 * INERT_REL:g} %; the largest, {worst['setting']} seed "
+                    f"{int(worst['seed'])} {worst['leg']}, by {100 * worst['relative']:+.1f} % (flight time "
+                    f"{worst['sim_time_s_info']:.2f} s against {worst['sim_time_s_without']:.2f} s).")
+    if verdict != "changes the flights under the default":
+        text.append("Why: 1/trace(P_rel^-1) is at most the smallest variance of P_rel, which the bearings keep near "
+                    "(sigma r)^2, so W_info0/eta_A is ~1e-7 of the navigation term whatever the first-sight prior; "
+                    "a term that small moves a flight only where it tips a choice of route, so Figs. 7 and 8 show "
+                    "the same flights but for such legs (docs/readings.md#first-sight-prior-and-bearing-noise).")
+    return "## Terms of the objective that change (almost) nothing\n\n" + "  ".join(text) + "\n"
+
+
+def _paired_legs(legs: pd.DataFrame | None) -> pd.DataFrame | None:
+    """nav-info's legs beside nav-mahalanobis's (same setting, seed and leg) with the relative cost
+    difference ``relative``; ``None`` without both scenarios."""
+    if legs is None or not {"nav-info", "nav-mahalanobis"} <= set(legs["scenario"]):
+        return None
+    keys = ["setting", "seed", "leg"]
+    paired = legs[legs["scenario"] == "nav-info"].merge(legs[legs["scenario"] == "nav-mahalanobis"], on=keys,
+                                                         suffixes=("_info", "_without"))
+    if paired.empty:
+        return None
+    return paired.assign(relative=paired["cost_info"] / paired["cost_without"] - 1.0)
 
 
 def write_index(
@@ -487,16 +521,17 @@ def write_index(
     # the claims without their timing tests (claims-timing.csv); every cell, CPU seconds too, for the counts
     claims_frame, cells_frame = read_claims(claims, CLAIM_IDS if claim_ids is None else claim_ids), read_csv(cells, timing=True)
     readings_frame = read_csv(readings) if readings is not None else None
+    legs_by_reading = closed_loop.read_legs(legs, reading_legs)
     parts = [
         f"# Reproduction report: {markdown_text(config['run_label'])}\n",
         answer_markdown(claims_frame, cells_frame, readings_frame),
-        closed_loop.answer_markdown(closed_loop.closed_loop_rows(closed_loop.read_legs(legs, reading_legs), reading_seeds)),
+        closed_loop.answer_markdown(closed_loop.closed_loop_rows(legs_by_reading, reading_seeds)),
         "Frew, Langelaan & Joo, *Adaptive Planning Horizon Based on Information Velocity for "
         f"Vision-Based Navigation*, Sec. V.  Generated by the Snakemake pipeline ([when, and its times]({TIMING_PAGE})) "
         "(`snakemake`); every number below is computed from "
         "the simulation results in `results/`.\n",
         claims_section(claims_frame),
-        inert_terms_section(tables),
+        inert_terms_section(tables, legs_by_reading.get(closed_loop.DEFAULT)),
         *([readings_section(readings_frame, claims_frame, config,
                             read_csv(reading_cells) if reading_cells is not None else None)] if readings_frame is not None else []),
         tolerance_section(cells_frame, read_csv(reruns)),
