@@ -32,6 +32,8 @@ from arhc.report.checked_files import TIMING_FILE, read_csv, timing_sibling
 RUN_META = ("scenario", "setting", "seed", "params", "legs", "versions")
 #: Index columns of a legs frame.
 KEYS = ["scenario", "setting", "seed", "leg"]
+# one leg of one scenario: what pairs a scenario's legs with another's on the same seeds
+LEG_KEYS = KEYS[1:]
 #: Result weight keys (``params["weights"]``) -> column names of Tables 1, 3 and 5.
 WEIGHT_COLUMNS = {"w_u0": "W_u0", "w_nav0": "W_nav0", "w_goal": "W_goal", "w_safe": "W_safe", "w_info0": "W_info0"}
 #: Columns computed from the paper's numbers rather than transcribed (compute relative to Short).
@@ -94,12 +96,11 @@ def rows_differing_from(new: pd.DataFrame, committed: pd.DataFrame) -> tuple[int
     committed full run's row exactly, timing columns aside.  Returns the number of rows compared
     and a description of each difference; a row of ``new`` missing from ``committed`` differs.
     """
-    index = ["setting", "seed", "leg"]
     values = [c for c in new.columns if c not in KEYS and not is_timing_column(c)]
-    reference = committed.set_index(index)
+    reference = committed.set_index(LEG_KEYS)
     out = []
     for row in new.to_dict("records"):
-        key = tuple(row[k] for k in index)
+        key = tuple(row[k] for k in LEG_KEYS)
         if key not in reference.index:
             out.append(f"{row['scenario']} {key}: not in the committed results")
             continue
@@ -109,6 +110,15 @@ def rows_differing_from(new: pd.DataFrame, committed: pd.DataFrame) -> tuple[int
             if not (a == b or (pd.isna(a) and pd.isna(b))):
                 out.append(f"{row['scenario']} {key} {column}: committed {b!r}, now {a!r}")
     return len(new), out
+
+
+def paired_legs(legs: pd.DataFrame, without: pd.DataFrame) -> pd.DataFrame:
+    """The legs of one scenario beside the same (setting, seed, leg) of another (``without``).
+
+    The pairing behind every with/without comparison on the same seeds (Table 4's information
+    cost): one row per leg both frames hold, ``without``'s columns suffixed ``_without``.
+    """
+    return legs.merge(without, on=LEG_KEYS, suffixes=("", "_without"))
 
 
 def effective_params(results: Iterable[Mapping[str, Any]]) -> dict[str, dict[str, Any]]:

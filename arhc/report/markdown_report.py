@@ -24,6 +24,7 @@ from typing import Any
 import pandas as pd
 
 from arhc.report import closed_loop
+from arhc.report.aggregate import paired_legs
 from arhc.report import paper_readings as readings_module
 from arhc.report.statistics import format_interval, format_number
 from arhc.report.checked_files import read_claims, read_csv
@@ -471,7 +472,7 @@ def inert_terms_section(tables: Sequence[str | Path], legs: pd.DataFrame | None 
         text.append(f"Leg by leg, {int((paired['relative'].abs() < INERT_REL).sum()):,} of {len(paired):,} paired "
                     f"legs differ by less than {100 * INERT_REL:g} %; the largest, {worst['setting']} seed "
                     f"{int(worst['seed'])} {worst['leg']}, by {100 * worst['relative']:+.1f} % (flight time "
-                    f"{worst['sim_time_s_info']:.2f} s against {worst['sim_time_s_without']:.2f} s).")
+                    f"{worst['sim_time_s']:.2f} s against {worst['sim_time_s_without']:.2f} s).")
     if verdict != "changes the flights under the default":
         text.append("Why: 1/trace(P_rel^-1) is at most the smallest variance of P_rel, which the bearings keep near "
                     "(sigma r)^2, so W_info0/eta_A is ~1e-7 of the navigation term whatever the first-sight prior; "
@@ -485,12 +486,10 @@ def _paired_legs(legs: pd.DataFrame | None) -> pd.DataFrame | None:
     difference ``relative``; ``None`` without both scenarios."""
     if legs is None or not {"nav-info", "nav-mahalanobis"} <= set(legs["scenario"]):
         return None
-    keys = ["setting", "seed", "leg"]
-    paired = legs[legs["scenario"] == "nav-info"].merge(legs[legs["scenario"] == "nav-mahalanobis"], on=keys,
-                                                         suffixes=("_info", "_without"))
+    paired = paired_legs(legs[legs["scenario"] == "nav-info"], legs[legs["scenario"] == "nav-mahalanobis"])
     if paired.empty:
         return None
-    return paired.assign(relative=paired["cost_info"] / paired["cost_without"] - 1.0)
+    return paired.assign(relative=paired["cost"] / paired["cost_without"] - 1.0)
 
 
 def write_index(

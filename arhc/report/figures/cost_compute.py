@@ -22,6 +22,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.ticker import EngFormatter, MaxNLocator
 
+from arhc.report.aggregate import paired_legs
 from arhc.report.statistics import Bootstrap
 from arhc.report.checked_files import read_csv
 from arhc.report.figures.common import SETTING_COLORS
@@ -70,7 +71,7 @@ def paired_difference(legs: pd.DataFrame, without: pd.DataFrame) -> str:
     Returns a sentence with the median and largest relative difference of the final cost and the
     share of legs with the same planner work, over the (setting, seed, leg) both frames hold.
     """
-    both = legs.merge(without, on=["setting", "seed", "leg"], suffixes=("", "_without"))
+    both = paired_legs(legs, without)
     if both.empty:
         raise ValueError("no (setting, seed, leg) in common with the scenario without the information cost")
     relative = ((both["cost"] - both["cost_without"]).abs() / both["cost_without"].abs()).to_numpy(float)
