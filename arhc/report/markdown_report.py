@@ -455,8 +455,9 @@ def inert_terms_section(tables: Sequence[str | Path], legs: pd.DataFrame | None 
     ours = relative("value")
     largest = ours.abs().idxmax()
     inert = int((ours.abs() < INERT_REL).sum())
+    mostly_inert = 2 * inert > len(pairs)
     verdict = ("is inert under the default" if inert == len(pairs)
-               else "is nearly inert under the default" if 2 * inert > len(pairs)
+               else "is nearly inert under the default" if mostly_inert
                else "changes the flights under the default")
     text = [f"The information cost (eq. 9, W_info0 = 2e-5 of Table 3) {verdict}: of the {len(pairs)} paired cells of "
             f"Table 4 (nav-info with it, nav-mahalanobis without it, on the same seeds) {inert} differ by less than "
@@ -473,7 +474,7 @@ def inert_terms_section(tables: Sequence[str | Path], legs: pd.DataFrame | None 
                     f"legs differ by less than {100 * INERT_REL:g} %; the largest, {worst['setting']} seed "
                     f"{int(worst['seed'])} {worst['leg']}, by {100 * worst['relative']:+.1f} % (flight time "
                     f"{worst['sim_time_s']:.2f} s against {worst['sim_time_s_without']:.2f} s).")
-    if verdict != "changes the flights under the default":
+    if mostly_inert:
         text.append("Why: 1/trace(P_rel^-1) is at most the smallest variance of P_rel, which the bearings keep near "
                     "(sigma r)^2, so W_info0/eta_A is ~1e-7 of the navigation term whatever the first-sight prior; "
                     "a term that small moves a flight only where it tips a choice of route, so Figs. 7 and 8 show "
